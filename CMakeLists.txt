@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(lauvsim VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Deterministic real-time simulator daemon for LAUV-class AUVs")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(LAUV_WERROR "Treat compiler warnings as errors" OFF)
+option(LAUV_BUILD_TESTS "Build the unit and integration tests" ON)
+option(LAUV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(LAUV_SANITIZER "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
+
+include(GNUInstallDirs)
+include(cmake/lauv_build_flags.cmake)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Dependencies point one way: platform <- model <- drivers <- daemon (design.md).
+add_subdirectory(platform)
+add_subdirectory(model)
+add_subdirectory(tools)
+
+if(LAUV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(LAUV_BUILD_BENCH AND NOT LAUV_SANITIZER)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

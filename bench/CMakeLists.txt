@@ -1,0 +1,1 @@
+# bench/: Google Benchmark programs (figures, never pass/fail).

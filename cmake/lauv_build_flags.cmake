@@ -1,0 +1,20 @@
+# Flags every lauvsim target gets, through the interface target lauv::build_flags.
+# -ffp-contract=off keeps floating point bit-reproducible (no fused multiply-add
+# chosen by the compiler); -ffast-math is never used (design.md, determinism).
+add_library(lauv_build_flags INTERFACE)
+add_library(lauv::build_flags ALIAS lauv_build_flags)
+target_compile_options(lauv_build_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow
+  -ffp-contract=off -fno-fast-math
+  $<$<BOOL:${LAUV_WERROR}>:-Werror>)
+
+if(LAUV_SANITIZER STREQUAL "address")
+  target_compile_options(lauv_build_flags INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(lauv_build_flags INTERFACE -fsanitize=address,undefined)
+elseif(LAUV_SANITIZER STREQUAL "thread")
+  target_compile_options(lauv_build_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(lauv_build_flags INTERFACE -fsanitize=thread)
+elseif(NOT LAUV_SANITIZER STREQUAL "")
+  message(FATAL_ERROR "LAUV_SANITIZER must be '', 'address' or 'thread', not '${LAUV_SANITIZER}'")
+endif()

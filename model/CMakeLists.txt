@@ -1,0 +1,11 @@
+# model/: vehicle dynamics, actuators, environment, the ODE world, the RK4
+# reference and the analysis. Knows nothing of DDS or threads.
+add_library(lauv_model
+  src/types.cpp
+)
+add_library(lauv::model ALIAS lauv_model)
+target_include_directories(lauv_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lauv_model
+  PUBLIC Eigen3::Eigen PkgConfig::ODE
+  PRIVATE lauv::build_flags yaml-cpp)

@@ -1,0 +1,41 @@
+// The vehicle file: a YAML document holding every VehicleParams field
+// (config/vehicles/lauv.yaml is the LAUV). Loading is all-or-nothing: an
+// unknown key, a missing key, a wrong type, a non-finite or physically
+// impossible value is a VehicleFileError naming the file, the line and the key.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "lauv/model/vehicle_params.hpp"
+
+namespace lauv::model {
+
+class VehicleFileError : public std::runtime_error {
+ public:
+  VehicleFileError(std::string file, int line, std::string key, std::string what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based; 0 when the file could not be read
+  const std::string& key() const { return key_; }  // dotted path, e.g. "damping.linear.X_u"
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+/// Reads and validates a vehicle file. Throws VehicleFileError.
+VehicleParams load_vehicle_file(const std::filesystem::path& path);
+
+/// Parses and validates vehicle YAML held in memory; `source_name` is used as
+/// the file name in errors. Throws VehicleFileError.
+VehicleParams parse_vehicle_yaml(std::string_view yaml, const std::string& source_name);
+
+/// Checks a parameter set already in memory (the loader calls this; so can
+/// code that edits parameters, e.g. an analysis overriding z_G). Throws
+/// VehicleFileError with line 0 and the offending key.
+void validate_vehicle_params(const VehicleParams& params, const std::string& source_name);
+
+}  // namespace lauv::model

@@ -1,0 +1,10 @@
+# platform/: the POSIX real-time abstraction layer. Knows nothing of vehicles.
+add_library(lauv_platform
+  src/clock.cpp
+)
+add_library(lauv::platform ALIAS lauv_platform)
+target_include_directories(lauv_platform PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lauv_platform
+  PUBLIC Threads::Threads
+  PRIVATE lauv::build_flags PkgConfig::SYSTEMD)

@@ -1,0 +1,18 @@
+# lauv_add_test(NAME SOURCES file... [LIBS lib...] [LABELS label...])
+# One GoogleTest executable; each TEST becomes its own ctest entry.
+# Label "concurrency" marks tests that the tsan preset runs too.
+function(lauv_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} lauv::build_flags GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LAUV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(props TIMEOUT 300)
+  if(ARG_LABELS)
+    list(APPEND props LABELS "${ARG_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${props})
+endfunction()
+
+add_subdirectory(platform)
+add_subdirectory(model)

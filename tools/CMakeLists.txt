@@ -1,0 +1,1 @@
+# tools/: command-line programs built on the libraries.
