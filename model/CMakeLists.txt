@@ -2,6 +2,12 @@
 # reference and the analysis. Knows nothing of DDS or threads.
 add_library(lauv_model
   src/types.cpp
+  src/random_stream.cpp
+  src/actuator_dynamics.cpp
+  src/environment.cpp
+  src/rk4_integrator.cpp
+  src/ode_coupling.cpp
+  src/world.cpp
 )
 add_library(lauv::model ALIAS lauv_model)
 target_include_directories(lauv_model PUBLIC

@@ -31,10 +31,13 @@ MonotonicClock::time_point MonotonicClock::now() noexcept {
   return time_point{read_clock(kClockId)};
 }
 
-RealtimeClock::time_point RealtimeClock::now() noexcept { return time_point{read_clock(kClockId)}; }
+RealtimeClock::time_point RealtimeClock::now() noexcept {
+  return time_point{read_clock(kClockId)};
+}
 
 void SimulatedClock::advance(Duration d) noexcept {
-  if (d.count() > 0) now_ns_.fetch_add(d.count(), std::memory_order_acq_rel);
+  if (d.count() > 0)
+    now_ns_.fetch_add(d.count(), std::memory_order_acq_rel);
 }
 
 void SimulatedClock::advance_to(MonotonicTime t) noexcept {

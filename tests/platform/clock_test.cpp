@@ -8,8 +8,8 @@ namespace lauv::platform {
 namespace {
 
 TEST(Clock, TimespecRoundTripKeepsNanosecondsIncludingNegative) {
-  for (std::int64_t ns : {0LL, 1LL, 999'999'999LL, 1'000'000'000LL, 12'345'678'901LL, -1LL,
-                          -1'500'000'000LL}) {
+  for (std::int64_t ns :
+       {0LL, 1LL, 999'999'999LL, 1'000'000'000LL, 12'345'678'901LL, -1LL, -1'500'000'000LL}) {
     const timespec ts = to_timespec(Duration{ns});
     EXPECT_GE(ts.tv_nsec, 0);
     EXPECT_LT(ts.tv_nsec, 1'000'000'000);

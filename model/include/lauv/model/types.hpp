@@ -21,9 +21,9 @@ using FinAngles = std::array<double, kFinCount>;  // rad, + as in spec §2.5
 
 /// Rigid-body state of one vehicle. The body origin is the centre of buoyancy (CB).
 struct VehicleState {
-  Vector3 position = Vector3::Zero();                // NED position of the CB, m
-  Quaternion attitude = Quaternion::Identity();      // body -> NED rotation
-  Vector6 nu = Vector6::Zero();                      // [u v w p q r] at the CB, body frame
+  Vector3 position = Vector3::Zero();            // NED position of the CB, m
+  Quaternion attitude = Quaternion::Identity();  // body -> NED rotation
+  Vector6 nu = Vector6::Zero();                  // [u v w p q r] at the CB, body frame
 };
 
 /// What the actuators deliver to the hull at this instant (after their dynamics).

@@ -17,7 +17,7 @@ class VehicleFileError : public std::runtime_error {
  public:
   VehicleFileError(std::string file, int line, std::string key, std::string what);
   const std::string& file() const { return file_; }
-  int line() const { return line_; }  // 1-based; 0 when the file could not be read
+  int line() const { return line_; }               // 1-based; 0 when the file could not be read
   const std::string& key() const { return key_; }  // dotted path, e.g. "damping.linear.X_u"
 
  private:

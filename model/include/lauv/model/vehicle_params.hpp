@@ -11,9 +11,9 @@
 namespace lauv::model {
 
 struct MassProperties {
-  double mass = 0.0;       // m, kg
-  double weight = 0.0;     // W, N
-  double buoyancy = 0.0;   // B, N (fully submerged)
+  double mass = 0.0;              // m, kg
+  double weight = 0.0;            // W, N
+  double buoyancy = 0.0;          // B, N (fully submerged)
   Vector3 r_g = Vector3::Zero();  // CG relative to the CB, body frame, m (spec: (0, 0, z_G))
   double I_x = 0.0, I_y = 0.0, I_z = 0.0;  // rotational entries of M, kg·m²
 };
@@ -23,19 +23,19 @@ struct AddedMass {  // kg, kg·m² (signs as in SNAME: negative)
   double K_pdot = 0.0, M_qdot = 0.0, N_rdot = 0.0;
 };
 
-struct LinearDamping {  // spec §2 table, "linear damping" rows
-  double X_u = 0.0, Y_v = 0.0, Z_w = 0.0;  // kg/s
-  double K_p = 0.0, M_q = 0.0, N_r = 0.0;  // kg·m²/s
+struct LinearDamping {                                // spec §2 table, "linear damping" rows
+  double X_u = 0.0, Y_v = 0.0, Z_w = 0.0;             // kg/s
+  double K_p = 0.0, M_q = 0.0, N_r = 0.0;             // kg·m²/s
   double Y_r = 0.0, Z_q = 0.0, M_w = 0.0, N_v = 0.0;  // kg·m/s
 };
 
 struct QuadraticDamping {  // spec §2 table, "quadratic damping" rows; X_uu is X_u|u|
-  double X_uu = 0.0, Y_vv = 0.0, Z_ww = 0.0;  // kg/m
-  double K_pp = 0.0, M_qq = 0.0, N_rr = 0.0;  // kg·m²
+  double X_uu = 0.0, Y_vv = 0.0, Z_ww = 0.0;              // kg/m
+  double K_pp = 0.0, M_qq = 0.0, N_rr = 0.0;              // kg·m²
   double Y_rr = 0.0, Z_qq = 0.0, M_ww = 0.0, N_vv = 0.0;  // kg·m, kg
 };
 
-struct LiftCoefficients {  // body + fin lift (spec §2 table)
+struct LiftCoefficients {         // body + fin lift (spec §2 table)
   double Y_uv = 0.0, Z_uw = 0.0;  // kg/m
   double Y_ur = 0.0, Z_uq = 0.0;  // kg
   double M_uw = 0.0, N_uv = 0.0;  // kg
@@ -43,12 +43,12 @@ struct LiftCoefficients {  // body + fin lift (spec §2 table)
 };
 
 struct FinParams {
-  double Y_uudr = 0.0;  // Y_uuδr, fin pair actuation force, kg/(m·rad)
-  double Z_uuds = 0.0;  // Z_uuδs
-  double N_uudr = 0.0;  // N_uuδr, fin pair actuation moment, kg/rad (= x_fin · Y_uuδr)
-  double M_uuds = 0.0;  // M_uuδs (= −x_fin · Z_uuδs)
-  double x_fin = 0.0;   // fin centre of pressure along x from the CB, m
-  double r_fin = 0.0;   // radial distance of each fin's centre of pressure, m
+  double Y_uudr = 0.0;     // Y_uuδr, fin pair actuation force, kg/(m·rad)
+  double Z_uuds = 0.0;     // Z_uuδs
+  double N_uudr = 0.0;     // N_uuδr, fin pair actuation moment, kg/rad (= x_fin · Y_uuδr)
+  double M_uuds = 0.0;     // M_uuδs (= −x_fin · Z_uuδs)
+  double x_fin = 0.0;      // fin centre of pressure along x from the CB, m
+  double r_fin = 0.0;      // radial distance of each fin's centre of pressure, m
   double max_angle = 0.0;  // servo saturation, rad (±)
   double max_rate = 0.0;   // servo rate limit, rad/s
 };

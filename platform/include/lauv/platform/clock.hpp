@@ -66,7 +66,11 @@ Duration from_timespec(const timespec& ts) noexcept;
 Duration read_clock(clockid_t id) noexcept;
 
 /// Floating-point views for reports (never for arithmetic on time).
-inline double to_seconds(Duration d) { return static_cast<double>(d.count()) * 1e-9; }
-inline double to_microseconds(Duration d) { return static_cast<double>(d.count()) * 1e-3; }
+inline double to_seconds(Duration d) {
+  return static_cast<double>(d.count()) * 1e-9;
+}
+inline double to_microseconds(Duration d) {
+  return static_cast<double>(d.count()) * 1e-3;
+}
 
 }  // namespace lauv::platform

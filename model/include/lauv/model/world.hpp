@@ -1,0 +1,96 @@
+// The simulated world: any number of vehicles in one body of water, advanced
+// one fixed step at a time. This is the physics half of the daemon's step
+// (design.md, steps 2–3): actuator dynamics, then each vehicle's hydrodynamic
+// wrench, then one ODE dWorldStep for all of them.
+//
+// Determinism: dWorldStep (not QuickStep, which draws random numbers), ODE's
+// random seed set at construction, single-threaded, vehicles stepped in the
+// order they were added, -ffp-contract=off. The same configuration and
+// commands give the same bits.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lauv/model/actuator_dynamics.hpp"
+#include "lauv/model/environment.hpp"
+#include "lauv/model/hydrodynamics.hpp"
+#include "lauv/model/ode_coupling.hpp"
+#include "lauv/model/types.hpp"
+#include "lauv/model/vehicle_params.hpp"
+
+namespace lauv::model {
+
+enum class Integrator {
+  kOde,  // ODE's dWorldStep with the spec §7 coupling (the paper's method, the default)
+  kRk4,  // the RK4 reference on the same right-hand side (no contacts)
+};
+
+struct WorldConfig {
+  double step = 0.01;  // s (100 Hz, the paper's step)
+  Integrator integrator = Integrator::kOde;
+  bool seabed_collision = false;   // through ODE's collision engine; off as in the paper
+  bool vehicle_collision = false;  // between vehicles
+  EnvironmentParams environment;
+  std::uint64_t seed = 0;  // master seed: ODE's dRandSetSeed and the current's stream
+};
+
+using VehicleId = int;
+
+class World {
+ public:
+  /// Throws std::invalid_argument for an unusable configuration (step <= 0 or
+  /// not finite, collisions with the RK4 integrator, a bad current).
+  explicit World(const WorldConfig& config);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Adds a vehicle (before the first step; throws std::logic_error after).
+  /// `params` must be valid (validate_vehicle_params); `initial` is at the CB.
+  VehicleId add_vehicle(const std::string& name, const VehicleParams& params,
+                        const VehicleState& initial);
+
+  /// The actuator command in force from the next step on (see ActuatorDynamics).
+  void set_command(VehicleId id, const ActuatorCommand& command);
+  /// Sets the actuator state directly (e.g. a vehicle already at cruise rpm).
+  void set_actuator_state(VehicleId id, const ActuatorState& state);
+
+  /// Advances every vehicle by one step. No allocation in steady state.
+  void step();
+
+  std::int64_t tick() const { return tick_; }
+  double time() const { return static_cast<double>(tick_) * config_.step; }
+  const WorldConfig& config() const { return config_; }
+  const Environment& environment() const { return environment_; }
+
+  int vehicle_count() const { return static_cast<int>(vehicles_.size()); }
+  const std::string& name(VehicleId id) const;
+  const VehicleState& state(VehicleId id) const;
+  const ActuatorState& actuator_state(VehicleId id) const;
+  const ActuatorCommand& command(VehicleId id) const;
+  const HydrodynamicModel& model(VehicleId id) const;
+  /// ν̇ the model gave in the last step (zero before the first): what an IMU feels.
+  const Vector6& last_acceleration(VehicleId id) const;
+  /// Contact points ODE created in the last step.
+  int last_contact_count() const { return last_contacts_; }
+
+ private:
+  struct Vehicle;
+  struct Ode;
+  static void near_callback(void* data, void* geom_a, void* geom_b);
+  void collide();
+  Vehicle& vehicle(VehicleId id);
+  const Vehicle& vehicle(VehicleId id) const;
+
+  WorldConfig config_;
+  Environment environment_;
+  std::unique_ptr<Ode> ode_;
+  std::vector<std::unique_ptr<Vehicle>> vehicles_;
+  std::int64_t tick_ = 0;
+  int last_contacts_ = 0;
+};
+
+}  // namespace lauv::model

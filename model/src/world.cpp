@@ -1,0 +1,256 @@
+#include "lauv/model/world.hpp"
+
+#include <ode/ode.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "lauv/model/random_stream.hpp"
+#include "lauv/model/rk4_integrator.hpp"
+
+namespace lauv::model {
+namespace {
+
+constexpr int kMaxContactsPerPair = 8;
+
+std::uint64_t stream_seed(std::uint64_t master, const char* stream) {
+  return RandomStream::derive_seed(master, RandomStream::hash_name(stream));
+}
+
+void check_config(const WorldConfig& c) {
+  if (!std::isfinite(c.step) || c.step <= 0.0) {
+    throw std::invalid_argument("world: step must be a positive number of seconds");
+  }
+  if (c.integrator == Integrator::kRk4 && (c.seabed_collision || c.vehicle_collision)) {
+    throw std::invalid_argument(
+        "world: collisions need the ODE integrator (the RK4 reference has no contacts)");
+  }
+  const CurrentParams& cur = c.environment.current;
+  if (!cur.mean_ned.allFinite() || !std::isfinite(cur.sigma) || cur.sigma < 0.0 ||
+      !std::isfinite(cur.time_constant) || cur.time_constant <= 0.0) {
+    throw std::invalid_argument(
+        "world: current needs a finite mean, sigma >= 0 and a positive time constant");
+  }
+  if (std::isnan(c.environment.seabed_depth) || c.environment.seabed_depth <= 0.0) {
+    throw std::invalid_argument("world: seabed depth must be positive (or infinite for none)");
+  }
+}
+
+}  // namespace
+
+// ODE's handles. Created for the ODE integrator only.
+struct World::Ode {
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dGeomID seabed = nullptr;
+
+  explicit Ode(const WorldConfig& c) {
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    dRandSetSeed(static_cast<unsigned long>(stream_seed(c.seed, "ode") & 0xFFFFFFFFUL));
+    world = dWorldCreate();
+    dWorldSetGravity(world, 0, 0, 0);  // weight and buoyancy are in the model's g(η)
+    if (c.seabed_collision || c.vehicle_collision) {
+      space = dSimpleSpaceCreate(nullptr);  // fixed pair order: deterministic
+      contacts = dJointGroupCreate(0);
+      if (c.seabed_collision && std::isfinite(c.environment.seabed_depth)) {
+        // Plane n·p = d with n pointing up (−z in NED): solid below the seabed.
+        seabed = dCreatePlane(space, 0, 0, -1, -c.environment.seabed_depth);
+      }
+    }
+  }
+  ~Ode() {
+    if (contacts)
+      dJointGroupDestroy(contacts);
+    if (space)
+      dSpaceDestroy(space);  // destroys the geoms in it
+    dWorldDestroy(world);
+    dCloseODE();
+  }
+};
+
+struct World::Vehicle {
+  std::string name;
+  HydrodynamicModel model;
+  RigidBodyAtCg rigid_body;
+  ActuatorDynamics actuators;
+  VehicleState state;
+  Vector6 nu_dot = Vector6::Zero();
+  dBodyID body = nullptr;
+  dGeomID hull = nullptr;
+
+  Vehicle(const std::string& n, const VehicleParams& p, const VehicleState& s)
+      : name(n), model(p), rigid_body(rigid_body_at_cg(p)), actuators(p), state(s) {}
+};
+
+World::World(const WorldConfig& config)
+    : config_((check_config(config), config)),
+      environment_(config.environment, stream_seed(config.seed, "current")) {
+  if (config_.integrator == Integrator::kOde)
+    ode_ = std::make_unique<Ode>(config_);
+}
+
+World::~World() {
+  for (auto& v : vehicles_) {
+    if (v->body)
+      dBodyDestroy(v->body);
+  }
+}
+
+VehicleId World::add_vehicle(const std::string& name, const VehicleParams& params,
+                             const VehicleState& initial) {
+  if (tick_ != 0)
+    throw std::logic_error("world: vehicles are added before the first step");
+  if (!initial.position.allFinite() || !initial.attitude.coeffs().allFinite() ||
+      !initial.nu.allFinite() || initial.attitude.norm() < 1e-9) {
+    throw std::invalid_argument("world: initial state of '" + name + "' is not finite");
+  }
+  auto v = std::make_unique<Vehicle>(name, params, initial);
+  v->state.attitude.normalize();
+  if (ode_) {
+    const RigidBodyAtCg& rb = v->rigid_body;
+    v->body = dBodyCreate(ode_->world);
+    dMass m;
+    dMassSetParameters(&m, rb.mass, 0, 0, 0, rb.inertia_cg(0, 0), rb.inertia_cg(1, 1),
+                       rb.inertia_cg(2, 2), rb.inertia_cg(0, 1), rb.inertia_cg(0, 2),
+                       rb.inertia_cg(1, 2));
+    dBodySetMass(v->body, &m);
+    dBodySetGyroscopicMode(v->body, 0);  // ω × Iω is in the model (ode_coupling.hpp)
+    dBodySetAutoDisableFlag(v->body, 0);
+    const CgState cg = cg_state_of(rb, v->state);
+    dBodySetPosition(v->body, cg.position.x(), cg.position.y(), cg.position.z());
+    const dQuaternion q = {cg.attitude.w(), cg.attitude.x(), cg.attitude.y(), cg.attitude.z()};
+    dBodySetQuaternion(v->body, q);
+    dBodySetLinearVel(v->body, cg.velocity_world.x(), cg.velocity_world.y(), cg.velocity_world.z());
+    dBodySetAngularVel(v->body, cg.omega_world.x(), cg.omega_world.y(), cg.omega_world.z());
+    if (ode_->space) {
+      // The hull: a capsule of the vehicle's length and diameter along body x,
+      // centred on the CB (the body origin is the CG, r_g away).
+      const double radius = params.hull.diameter / 2;
+      v->hull = dCreateCapsule(ode_->space, radius, std::max(params.hull.length - 2 * radius, 0.0));
+      dGeomSetBody(v->hull, v->body);
+      dMatrix3 along_x;
+      dRFromAxisAndAngle(along_x, 0, 1, 0, M_PI / 2);  // capsule axis z → body x
+      dGeomSetOffsetRotation(v->hull, along_x);
+      dGeomSetOffsetPosition(v->hull, -rb.r_g.x(), -rb.r_g.y(), -rb.r_g.z());
+    }
+  }
+  vehicles_.push_back(std::move(v));
+  return static_cast<VehicleId>(vehicles_.size() - 1);
+}
+
+World::Vehicle& World::vehicle(VehicleId id) {
+  if (id < 0 || id >= vehicle_count())
+    throw std::out_of_range("world: no such vehicle");
+  return *vehicles_[static_cast<std::size_t>(id)];
+}
+
+const World::Vehicle& World::vehicle(VehicleId id) const {
+  if (id < 0 || id >= vehicle_count())
+    throw std::out_of_range("world: no such vehicle");
+  return *vehicles_[static_cast<std::size_t>(id)];
+}
+
+void World::set_command(VehicleId id, const ActuatorCommand& command) {
+  vehicle(id).actuators.set_command(command);
+}
+
+void World::set_actuator_state(VehicleId id, const ActuatorState& s) {
+  vehicle(id).actuators.set_state(s);
+}
+
+const std::string& World::name(VehicleId id) const {
+  return vehicle(id).name;
+}
+const VehicleState& World::state(VehicleId id) const {
+  return vehicle(id).state;
+}
+const ActuatorState& World::actuator_state(VehicleId id) const {
+  return vehicle(id).actuators.state();
+}
+const ActuatorCommand& World::command(VehicleId id) const {
+  return vehicle(id).actuators.command();
+}
+const HydrodynamicModel& World::model(VehicleId id) const {
+  return vehicle(id).model;
+}
+const Vector6& World::last_acceleration(VehicleId id) const {
+  return vehicle(id).nu_dot;
+}
+
+void World::near_callback(void* data, void* geom_a, void* geom_b) {
+  auto* self = static_cast<World*>(data);
+  auto a = static_cast<dGeomID>(geom_a);
+  auto b = static_cast<dGeomID>(geom_b);
+  const bool a_vehicle = dGeomGetBody(a) != nullptr;
+  const bool b_vehicle = dGeomGetBody(b) != nullptr;
+  if (a_vehicle && b_vehicle && !self->config_.vehicle_collision)
+    return;
+  if (a_vehicle != b_vehicle && !self->config_.seabed_collision)
+    return;
+  dContactGeom geoms[kMaxContactsPerPair];
+  const int n = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
+  for (int i = 0; i < n; ++i) {
+    dContact contact{};
+    contact.surface.mode = dContactBounce | dContactApprox1;
+    contact.surface.mu = 0.5;  // hull on sand or another hull
+    contact.surface.bounce = 0.1;
+    contact.surface.bounce_vel = 0.05;
+    contact.geom = geoms[i];
+    dJointID j = dJointCreateContact(self->ode_->world, self->ode_->contacts, &contact);
+    dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
+  }
+  self->last_contacts_ += n;
+}
+
+void World::collide() {
+  last_contacts_ = 0;
+  if (!ode_ || !ode_->space)
+    return;
+  dSpaceCollide(ode_->space, this, [](void* d, dGeomID a, dGeomID b) { near_callback(d, a, b); });
+}
+
+void World::step() {
+  const double dt = config_.step;
+  const Vector3 current = environment_.current_ned();
+  // Actuators first: the forces of this step see the actuator state at its end
+  // (design.md step order).
+  for (auto& v : vehicles_)
+    v->actuators.step(dt);
+
+  if (config_.integrator == Integrator::kRk4) {
+    for (auto& v : vehicles_) {
+      const ActuationInput in = v->actuators.actuation();
+      v->nu_dot = v->model.acceleration(v->state, in, current);
+      v->state = rk4_step(v->model, v->state, in, current, dt);
+    }
+  } else {
+    for (auto& v : vehicles_) {
+      v->nu_dot = v->model.acceleration(v->state, v->actuators.actuation(), current);
+      const Wrench w = wrench_for_acceleration(v->rigid_body, v->state, v->nu_dot);
+      dBodySetForce(v->body, w.force_world.x(), w.force_world.y(), w.force_world.z());
+      dBodySetTorque(v->body, w.torque_world.x(), w.torque_world.y(), w.torque_world.z());
+    }
+    collide();
+    dWorldStep(ode_->world, dt);
+    if (ode_->contacts)
+      dJointGroupEmpty(ode_->contacts);
+    for (auto& v : vehicles_) {
+      CgState cg;
+      const dReal* p = dBodyGetPosition(v->body);
+      const dReal* q = dBodyGetQuaternion(v->body);
+      const dReal* lv = dBodyGetLinearVel(v->body);
+      const dReal* av = dBodyGetAngularVel(v->body);
+      cg.position = {p[0], p[1], p[2]};
+      cg.attitude = Quaternion(q[0], q[1], q[2], q[3]);
+      cg.velocity_world = {lv[0], lv[1], lv[2]};
+      cg.omega_world = {av[0], av[1], av[2]};
+      v->state = cb_state_of(v->rigid_body, cg);
+    }
+  }
+  environment_.step(dt);
+  ++tick_;
+}
+
+}  // namespace lauv::model
