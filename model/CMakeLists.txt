@@ -8,6 +8,9 @@ add_library(lauv_model
   src/rk4_integrator.cpp
   src/ode_coupling.cpp
   src/world.cpp
+  src/analysis/characteristic_polynomial.cpp
+  src/analysis/poles.cpp
+  src/analysis/routh_hurwitz.cpp
 )
 add_library(lauv::model ALIAS lauv_model)
 target_include_directories(lauv_model PUBLIC
