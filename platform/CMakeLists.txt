@@ -1,6 +1,9 @@
 # platform/: the POSIX real-time abstraction layer. Knows nothing of vehicles.
 add_library(lauv_platform
   src/clock.cpp
+  src/kernel_preemption.cpp
+  src/privileges.cpp
+  src/rt_thread.cpp
 )
 add_library(lauv::platform ALIAS lauv_platform)
 target_include_directories(lauv_platform PUBLIC

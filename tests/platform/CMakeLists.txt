@@ -1,1 +1,4 @@
 lauv_add_test(platform_clock_test SOURCES clock_test.cpp LIBS lauv::platform)
+lauv_add_test(platform_kernel_preemption_test SOURCES kernel_preemption_test.cpp LIBS lauv::platform)
+lauv_add_test(platform_rt_thread_test SOURCES rt_thread_test.cpp LIBS lauv::platform GTest::gmock
+  LABELS concurrency)
