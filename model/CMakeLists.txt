@@ -2,6 +2,8 @@
 # reference and the analysis. Knows nothing of DDS or threads.
 add_library(lauv_model
   src/types.cpp
+  src/vehicle_file.cpp
+  src/hydrodynamics.cpp
   src/random_stream.cpp
   src/actuator_dynamics.cpp
   src/environment.cpp

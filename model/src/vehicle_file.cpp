@@ -1,0 +1,605 @@
+// The vehicle file loader: YAML (yaml-cpp) to VehicleParams, strictly. The file's
+// structure mirrors VehicleParams; the schema is written out below in
+// parse_vehicle_yaml, one line per key. Every value's line is remembered so that a
+// physical check that fails after parsing still points at the line to fix.
+#include "lauv/model/vehicle_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Cholesky>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace lauv::model {
+namespace {
+
+std::string format_error(const std::string& file, int line, const std::string& key,
+                         const std::string& what) {
+  std::string out = file;
+  if (line > 0) {
+    out += ":" + std::to_string(line);
+  }
+  out += ": ";
+  if (!key.empty()) {
+    out += key + ": ";
+  }
+  return out + what;
+}
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// ---------------------------------------------------------------------------
+// Physical checks. They return the first problem found (key in the file's dotted
+// notation, and why), so that the loader can attach the line of that key.
+
+struct Problem {
+  std::string key;
+  std::string what;
+};
+
+std::optional<Problem> positive(const char* key, double value, const char* unit) {
+  if (value > 0.0) {
+    return std::nullopt;
+  }
+  return Problem{key, "must be > 0, got " + num(value) + " " + unit};
+}
+
+std::optional<Problem> dissipative(const char* key, double value) {
+  if (value <= 0.0) {
+    return std::nullopt;
+  }
+  return Problem{key, "diagonal damping must be <= 0, got " + num(value) +
+                          ": a positive coefficient would inject energy (force = coefficient "
+                          "× velocity, SNAME sign convention)"};
+}
+
+std::optional<Problem> fin_moment(const char* key, double moment, double expected,
+                                  const std::string& formula) {
+  const double tol = 1e-6 * std::max(std::abs(moment), std::abs(expected));
+  if (std::abs(moment - expected) <= tol) {
+    return std::nullopt;
+  }
+  return Problem{key, "is " + num(moment) + " but must equal " + formula + " = " + num(expected) +
+                          " (within 1e-6 relative): the model applies each fin's force at its "
+                          "centre of pressure and takes the moment as r_i × F_i (spec §2.5), so "
+                          "this coefficient is fixed by the force coefficient and x_fin"};
+}
+
+std::optional<Problem> mass_matrix_problem(const VehicleParams& p) {
+  const MassProperties& mp = p.mass;
+  const AddedMass& am = p.added_mass;
+  struct Diagonal {
+    const char* key;
+    double rigid;
+    double added;
+    const char* name;
+  };
+  const Diagonal diag[6] = {
+      {"added_mass.X_udot", mp.mass, am.X_udot, "m − X_udot"},
+      {"added_mass.Y_vdot", mp.mass, am.Y_vdot, "m − Y_vdot"},
+      {"added_mass.Z_wdot", mp.mass, am.Z_wdot, "m − Z_wdot"},
+      {"added_mass.K_pdot", mp.I_x, am.K_pdot, "I_x − K_pdot"},
+      {"added_mass.M_qdot", mp.I_y, am.M_qdot, "I_y − M_qdot"},
+      {"added_mass.N_rdot", mp.I_z, am.N_rdot, "I_z − N_rdot"},
+  };
+  for (int i = 0; i < 6; ++i) {
+    const double m_ii = diag[i].rigid - diag[i].added;
+    if (!(m_ii > 0.0)) {
+      return Problem{diag[i].key,
+                     "makes the mass matrix M = M_RB + M_A not positive definite: M(" +
+                         std::to_string(i + 1) + "," + std::to_string(i + 1) +
+                         ") = " + diag[i].name + " = " + num(m_ii) +
+                         " <= 0 (added-mass coefficients are negative in SNAME notation)"};
+    }
+  }
+  Matrix6 m = Matrix6::Zero();
+  Matrix3 s_rg;
+  s_rg << 0.0, -mp.r_g.z(), mp.r_g.y(), mp.r_g.z(), 0.0, -mp.r_g.x(), -mp.r_g.y(), mp.r_g.x(), 0.0;
+  m.topLeftCorner<3, 3>() = mp.mass * Matrix3::Identity();
+  m.topRightCorner<3, 3>() = -mp.mass * s_rg;
+  m.bottomLeftCorner<3, 3>() = mp.mass * s_rg;
+  for (int i = 0; i < 6; ++i) {
+    m(i, i) = diag[i].rigid - diag[i].added;
+  }
+  if (Eigen::LLT<Matrix6>(m).info() != Eigen::Success) {
+    return Problem{"mass.r_g",
+                   "makes the mass matrix M = M_RB + M_A not positive definite: the coupling "
+                   "m·S(r_g) is too large for the rotational entries (I_x, I_y, I_z)"};
+  }
+  return std::nullopt;
+}
+
+std::optional<Problem> find_problem(const VehicleParams& p) {
+  if (p.name.empty()) {
+    return Problem{"name", "must not be empty"};
+  }
+  // Every number must be finite before anything is compared with it.
+  const std::pair<const char*, double> values[] = {
+      {"water_density", p.water_density},
+      {"gravity", p.gravity},
+      {"mass.mass", p.mass.mass},
+      {"mass.weight", p.mass.weight},
+      {"mass.buoyancy", p.mass.buoyancy},
+      {"mass.r_g", p.mass.r_g.x()},
+      {"mass.r_g", p.mass.r_g.y()},
+      {"mass.r_g", p.mass.r_g.z()},
+      {"mass.I_x", p.mass.I_x},
+      {"mass.I_y", p.mass.I_y},
+      {"mass.I_z", p.mass.I_z},
+      {"added_mass.X_udot", p.added_mass.X_udot},
+      {"added_mass.Y_vdot", p.added_mass.Y_vdot},
+      {"added_mass.Z_wdot", p.added_mass.Z_wdot},
+      {"added_mass.K_pdot", p.added_mass.K_pdot},
+      {"added_mass.M_qdot", p.added_mass.M_qdot},
+      {"added_mass.N_rdot", p.added_mass.N_rdot},
+      {"damping.linear.X_u", p.linear_damping.X_u},
+      {"damping.linear.Y_v", p.linear_damping.Y_v},
+      {"damping.linear.Z_w", p.linear_damping.Z_w},
+      {"damping.linear.K_p", p.linear_damping.K_p},
+      {"damping.linear.M_q", p.linear_damping.M_q},
+      {"damping.linear.N_r", p.linear_damping.N_r},
+      {"damping.linear.Y_r", p.linear_damping.Y_r},
+      {"damping.linear.Z_q", p.linear_damping.Z_q},
+      {"damping.linear.M_w", p.linear_damping.M_w},
+      {"damping.linear.N_v", p.linear_damping.N_v},
+      {"damping.quadratic.X_uu", p.quadratic_damping.X_uu},
+      {"damping.quadratic.Y_vv", p.quadratic_damping.Y_vv},
+      {"damping.quadratic.Z_ww", p.quadratic_damping.Z_ww},
+      {"damping.quadratic.K_pp", p.quadratic_damping.K_pp},
+      {"damping.quadratic.M_qq", p.quadratic_damping.M_qq},
+      {"damping.quadratic.N_rr", p.quadratic_damping.N_rr},
+      {"damping.quadratic.Y_rr", p.quadratic_damping.Y_rr},
+      {"damping.quadratic.Z_qq", p.quadratic_damping.Z_qq},
+      {"damping.quadratic.M_ww", p.quadratic_damping.M_ww},
+      {"damping.quadratic.N_vv", p.quadratic_damping.N_vv},
+      {"lift.Y_uv", p.lift.Y_uv},
+      {"lift.Z_uw", p.lift.Z_uw},
+      {"lift.Y_ur", p.lift.Y_ur},
+      {"lift.Z_uq", p.lift.Z_uq},
+      {"lift.M_uw", p.lift.M_uw},
+      {"lift.N_uv", p.lift.N_uv},
+      {"lift.M_uq", p.lift.M_uq},
+      {"lift.N_ur", p.lift.N_ur},
+      {"fins.Y_uudr", p.fins.Y_uudr},
+      {"fins.Z_uuds", p.fins.Z_uuds},
+      {"fins.N_uudr", p.fins.N_uudr},
+      {"fins.M_uuds", p.fins.M_uuds},
+      {"fins.x_fin", p.fins.x_fin},
+      {"fins.r_fin", p.fins.r_fin},
+      {"fins.max_angle_deg", p.fins.max_angle},
+      {"fins.max_rate_deg_s", p.fins.max_rate},
+      {"thruster.max_rpm", p.thruster.max_rpm},
+      {"thruster.time_constant", p.thruster.time_constant},
+      {"thruster.max_thrust", p.thruster.max_thrust},
+      {"thruster.K_prop", p.thruster.K_prop},
+      {"hull.length", p.hull.length},
+      {"hull.diameter", p.hull.diameter},
+  };
+  for (const auto& [key, value] : values) {
+    if (!std::isfinite(value)) {
+      return Problem{key, "must be a finite number, got " + num(value)};
+    }
+  }
+
+  std::optional<Problem> problem;
+  auto first = [&problem](std::optional<Problem> candidate) {
+    if (!problem && candidate) {
+      problem = std::move(candidate);
+    }
+  };
+  first(positive("water_density", p.water_density, "kg/m^3"));
+  first(positive("gravity", p.gravity, "m/s^2"));
+  first(positive("mass.mass", p.mass.mass, "kg"));
+  first(positive("mass.weight", p.mass.weight, "N"));
+  first(positive("mass.buoyancy", p.mass.buoyancy, "N"));
+  first(positive("mass.I_x", p.mass.I_x, "kg*m^2"));
+  first(positive("mass.I_y", p.mass.I_y, "kg*m^2"));
+  first(positive("mass.I_z", p.mass.I_z, "kg*m^2"));
+  if (problem) {
+    return problem;
+  }
+  const double mg = p.mass.mass * p.gravity;
+  if (std::abs(p.mass.weight - mg) > 1e-6 * mg) {
+    return Problem{"mass.weight", "is " + num(p.mass.weight) +
+                                      " N but must equal mass × gravity = " + num(mg) +
+                                      " N (within 1e-6 relative)"};
+  }
+  if (auto m = mass_matrix_problem(p)) {
+    return m;
+  }
+
+  const LinearDamping& dl = p.linear_damping;
+  const QuadraticDamping& dq = p.quadratic_damping;
+  first(dissipative("damping.linear.X_u", dl.X_u));
+  first(dissipative("damping.linear.Y_v", dl.Y_v));
+  first(dissipative("damping.linear.Z_w", dl.Z_w));
+  first(dissipative("damping.linear.K_p", dl.K_p));
+  first(dissipative("damping.linear.M_q", dl.M_q));
+  first(dissipative("damping.linear.N_r", dl.N_r));
+  first(dissipative("damping.quadratic.X_uu", dq.X_uu));
+  first(dissipative("damping.quadratic.Y_vv", dq.Y_vv));
+  first(dissipative("damping.quadratic.Z_ww", dq.Z_ww));
+  first(dissipative("damping.quadratic.K_pp", dq.K_pp));
+  first(dissipative("damping.quadratic.M_qq", dq.M_qq));
+  first(dissipative("damping.quadratic.N_rr", dq.N_rr));
+
+  const FinParams& f = p.fins;
+  first(fin_moment("fins.M_uuds", f.M_uuds, -f.x_fin * f.Z_uuds, "−x_fin × Z_uuds"));
+  first(fin_moment("fins.N_uudr", f.N_uudr, f.x_fin * f.Y_uudr, "x_fin × Y_uudr"));
+  if (!problem && f.r_fin < 0.0) {
+    problem = Problem{"fins.r_fin", "must be >= 0, got " + num(f.r_fin) + " m"};
+  }
+  if (!problem && !(f.max_angle > 0.0 && f.max_angle < 0.5 * std::numbers::pi)) {
+    problem = Problem{"fins.max_angle_deg",
+                      "must be > 0 and < 90 degrees, got " + num(f.max_angle / kDegToRad)};
+  }
+  if (!problem && !(f.max_rate > 0.0)) {
+    problem = Problem{"fins.max_rate_deg_s",
+                      "must be > 0, got " + num(f.max_rate / kDegToRad) + " degrees/s"};
+  }
+  first(positive("thruster.max_rpm", p.thruster.max_rpm, "rpm"));
+  first(positive("thruster.time_constant", p.thruster.time_constant, "s"));
+  first(positive("thruster.max_thrust", p.thruster.max_thrust, "N"));
+  first(positive("hull.length", p.hull.length, "m"));
+  first(positive("hull.diameter", p.hull.diameter, "m"));
+  return problem;
+}
+
+// ---------------------------------------------------------------------------
+// Parsing. A Section is one YAML mapping whose exact set of keys is known.
+
+struct Context {
+  std::string source;
+  std::map<std::string, int> lines;  // dotted key -> 1-based line of its value
+};
+
+[[noreturn]] void fail(const Context& ctx, int line, const std::string& key,
+                       const std::string& what) {
+  throw VehicleFileError(ctx.source, line, key, what);
+}
+
+int line_of(const YAML::Node& node) {
+  return node.Mark().is_null() ? 0 : node.Mark().line + 1;
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    default:
+      return "an undefined value";
+  }
+}
+
+double parse_number(Context& ctx, const YAML::Node& node, const std::string& key, int line) {
+  if (!node.IsScalar()) {
+    fail(ctx, line, key, "expected a number, got " + describe(node));
+  }
+  const std::string& text = node.Scalar();
+  const std::string& tag = node.Tag();
+  if (tag == "!" || tag == "tag:yaml.org,2002:str") {
+    fail(ctx, line, key, "expected a number, got the string '" + text + "' (remove the quotes)");
+  }
+  if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int") {
+    fail(ctx, line, key, "expected a number, got a value tagged " + tag);
+  }
+  // YAML's spellings of the non-finite floats.
+  static const char* const kNonFinite[] = {".nan",  ".NaN",  ".NAN",  ".inf",  ".Inf",  ".INF",
+                                           "+.inf", "+.Inf", "+.INF", "-.inf", "-.Inf", "-.INF"};
+  for (const char* s : kNonFinite) {
+    if (text == s) {
+      fail(ctx, line, key, "expected a finite number, got '" + text + "'");
+    }
+  }
+  std::string_view digits = text;
+  if (!digits.empty() && digits.front() == '+') {
+    digits.remove_prefix(1);
+  }
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec == std::errc::result_out_of_range) {
+    fail(ctx, line, key, "expected a finite number, got '" + text + "' (out of range)");
+  }
+  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty()) {
+    fail(ctx, line, key, "expected a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value)) {
+    fail(ctx, line, key, "expected a finite number, got '" + text + "'");
+  }
+  return value;
+}
+
+class Section {
+ public:
+  Section(Context& ctx, const YAML::Node& node, std::string path, int line,
+          std::initializer_list<const char*> keys)
+      : ctx_(ctx), path_(std::move(path)), line_(line) {
+    for (const char* k : keys) {
+      entries_.push_back(Entry{k, YAML::Node(), 0, false});
+    }
+    const std::string where = path_.empty() ? std::string("the file") : path_;
+    if (!node.IsMap()) {
+      fail(ctx_, line_, path_,
+           "expected a mapping of keys (" + key_list() + "), got " + describe(node));
+    }
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node k = it->first;  // a copy: it-> returns a temporary proxy
+      const int key_line = line_of(k);
+      if (!k.IsScalar()) {
+        fail(ctx_, key_line, path_, "keys must be plain names, got " + describe(k));
+      }
+      const std::string name = k.Scalar();
+      Entry* e = find(name);
+      if (e == nullptr) {
+        fail(ctx_, key_line, child(name),
+             "unknown key (a typo?); " + where + " has the keys " + key_list());
+      }
+      if (e->present) {
+        fail(ctx_, key_line, child(name),
+             "duplicate key (first given on line " + std::to_string(e->line) + ")");
+      }
+      e->value = YAML::Node(it->second);
+      e->line = key_line;
+      e->present = true;
+    }
+  }
+
+  double number(const char* key) {
+    const Entry& e = get(key);
+    ctx_.lines[child(key)] = e.line;
+    return parse_number(ctx_, e.value, child(key), e.line);
+  }
+
+  Vector3 vector3(const char* key) {
+    const Entry& e = get(key);
+    const std::string path = child(key);
+    ctx_.lines[path] = e.line;
+    if (!e.value.IsSequence() || e.value.size() != 3) {
+      const std::string got = e.value.IsSequence()
+                                  ? "a sequence of " + std::to_string(e.value.size())
+                                  : describe(e.value);
+      fail(ctx_, e.line, path, "expected a sequence of 3 numbers [x, y, z], got " + got);
+    }
+    Vector3 out;
+    for (int i = 0; i < 3; ++i) {
+      const YAML::Node item = e.value[static_cast<std::size_t>(i)];
+      const int item_line = line_of(item) > 0 ? line_of(item) : e.line;
+      out(i) = parse_number(ctx_, item, path + "[" + std::to_string(i) + "]", item_line);
+    }
+    return out;
+  }
+
+  std::string text(const char* key) {
+    const Entry& e = get(key);
+    ctx_.lines[child(key)] = e.line;
+    if (!e.value.IsScalar()) {
+      fail(ctx_, e.line, child(key), "expected a text value, got " + describe(e.value));
+    }
+    return e.value.Scalar();
+  }
+
+  Section section(const char* key, std::initializer_list<const char*> keys) {
+    const Entry& e = get(key);
+    ctx_.lines[child(key)] = e.line;
+    return Section(ctx_, e.value, child(key), e.line, keys);
+  }
+
+ private:
+  struct Entry {
+    const char* key;
+    YAML::Node value;
+    int line;
+    bool present;
+  };
+
+  Entry* find(const std::string& name) {
+    for (Entry& e : entries_) {
+      if (name == e.key) {
+        return &e;
+      }
+    }
+    return nullptr;
+  }
+
+  const Entry& get(const char* key) {
+    Entry* e = find(key);
+    if (e == nullptr || !e->present) {
+      fail(ctx_, line_, child(key),
+           "missing key" + (path_.empty() ? std::string() : " in " + path_));
+    }
+    return *e;
+  }
+
+  std::string child(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+
+  std::string key_list() const {
+    std::string out;
+    for (const Entry& e : entries_) {
+      out += out.empty() ? "" : ", ";
+      out += e.key;
+    }
+    return out;
+  }
+
+  Context& ctx_;
+  std::string path_;
+  int line_;
+  std::vector<Entry> entries_;
+};
+
+VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
+  VehicleParams p;
+  Section top(ctx, root, "", 1,
+              {"name", "water_density", "gravity", "mass", "added_mass", "damping", "lift", "fins",
+               "thruster", "hull"});
+  p.name = top.text("name");
+  p.water_density = top.number("water_density");
+  p.gravity = top.number("gravity");
+
+  Section mass = top.section("mass", {"mass", "weight", "buoyancy", "r_g", "I_x", "I_y", "I_z"});
+  p.mass.mass = mass.number("mass");
+  p.mass.weight = mass.number("weight");
+  p.mass.buoyancy = mass.number("buoyancy");
+  p.mass.r_g = mass.vector3("r_g");
+  p.mass.I_x = mass.number("I_x");
+  p.mass.I_y = mass.number("I_y");
+  p.mass.I_z = mass.number("I_z");
+
+  Section added =
+      top.section("added_mass", {"X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot"});
+  p.added_mass.X_udot = added.number("X_udot");
+  p.added_mass.Y_vdot = added.number("Y_vdot");
+  p.added_mass.Z_wdot = added.number("Z_wdot");
+  p.added_mass.K_pdot = added.number("K_pdot");
+  p.added_mass.M_qdot = added.number("M_qdot");
+  p.added_mass.N_rdot = added.number("N_rdot");
+
+  Section damping = top.section("damping", {"linear", "quadratic"});
+  Section lin = damping.section(
+      "linear", {"X_u", "Y_v", "Z_w", "K_p", "M_q", "N_r", "Y_r", "Z_q", "M_w", "N_v"});
+  LinearDamping& dl = p.linear_damping;
+  dl.X_u = lin.number("X_u");
+  dl.Y_v = lin.number("Y_v");
+  dl.Z_w = lin.number("Z_w");
+  dl.K_p = lin.number("K_p");
+  dl.M_q = lin.number("M_q");
+  dl.N_r = lin.number("N_r");
+  dl.Y_r = lin.number("Y_r");
+  dl.Z_q = lin.number("Z_q");
+  dl.M_w = lin.number("M_w");
+  dl.N_v = lin.number("N_v");
+  Section quad = damping.section("quadratic", {"X_uu", "Y_vv", "Z_ww", "K_pp", "M_qq", "N_rr",
+                                               "Y_rr", "Z_qq", "M_ww", "N_vv"});
+  QuadraticDamping& dq = p.quadratic_damping;
+  dq.X_uu = quad.number("X_uu");
+  dq.Y_vv = quad.number("Y_vv");
+  dq.Z_ww = quad.number("Z_ww");
+  dq.K_pp = quad.number("K_pp");
+  dq.M_qq = quad.number("M_qq");
+  dq.N_rr = quad.number("N_rr");
+  dq.Y_rr = quad.number("Y_rr");
+  dq.Z_qq = quad.number("Z_qq");
+  dq.M_ww = quad.number("M_ww");
+  dq.N_vv = quad.number("N_vv");
+
+  Section lift =
+      top.section("lift", {"Y_uv", "Z_uw", "Y_ur", "Z_uq", "M_uw", "N_uv", "M_uq", "N_ur"});
+  p.lift.Y_uv = lift.number("Y_uv");
+  p.lift.Z_uw = lift.number("Z_uw");
+  p.lift.Y_ur = lift.number("Y_ur");
+  p.lift.Z_uq = lift.number("Z_uq");
+  p.lift.M_uw = lift.number("M_uw");
+  p.lift.N_uv = lift.number("N_uv");
+  p.lift.M_uq = lift.number("M_uq");
+  p.lift.N_ur = lift.number("N_ur");
+
+  Section fins = top.section("fins", {"Y_uudr", "Z_uuds", "N_uudr", "M_uuds", "x_fin", "r_fin",
+                                      "max_angle_deg", "max_rate_deg_s"});
+  p.fins.Y_uudr = fins.number("Y_uudr");
+  p.fins.Z_uuds = fins.number("Z_uuds");
+  p.fins.N_uudr = fins.number("N_uudr");
+  p.fins.M_uuds = fins.number("M_uuds");
+  p.fins.x_fin = fins.number("x_fin");
+  p.fins.r_fin = fins.number("r_fin");
+  p.fins.max_angle = fins.number("max_angle_deg") * kDegToRad;
+  p.fins.max_rate = fins.number("max_rate_deg_s") * kDegToRad;
+
+  Section thruster = top.section("thruster", {"max_rpm", "time_constant", "max_thrust", "K_prop"});
+  p.thruster.max_rpm = thruster.number("max_rpm");
+  p.thruster.time_constant = thruster.number("time_constant");
+  p.thruster.max_thrust = thruster.number("max_thrust");
+  p.thruster.K_prop = thruster.number("K_prop");
+
+  Section hull = top.section("hull", {"length", "diameter"});
+  p.hull.length = hull.number("length");
+  p.hull.diameter = hull.number("diameter");
+  return p;
+}
+
+}  // namespace
+
+VehicleFileError::VehicleFileError(std::string file, int line, std::string key, std::string what)
+    : std::runtime_error(format_error(file, line, key, what)),
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)) {}
+
+void validate_vehicle_params(const VehicleParams& params, const std::string& source_name) {
+  if (auto problem = find_problem(params)) {
+    throw VehicleFileError(source_name, 0, problem->key, problem->what);
+  }
+}
+
+VehicleParams parse_vehicle_yaml(std::string_view yaml, const std::string& source_name) {
+  Context ctx{source_name, {}};
+  VehicleParams params;
+  try {
+    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(yaml));
+    if (docs.empty()) {
+      fail(ctx, 0, "", "the file is empty; expected a mapping of vehicle parameters");
+    }
+    if (docs.size() > 1) {
+      fail(ctx, line_of(docs[1]), "",
+           "expected one YAML document, got " + std::to_string(docs.size()));
+    }
+    params = parse_document(ctx, docs[0]);
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+    const std::string column =
+        e.mark.is_null() ? "" : " (column " + std::to_string(e.mark.column + 1) + ")";
+    throw VehicleFileError(source_name, line, "", "malformed YAML: " + e.msg + column);
+  }
+  if (auto problem = find_problem(params)) {
+    const auto it = ctx.lines.find(problem->key);
+    throw VehicleFileError(source_name, it == ctx.lines.end() ? 0 : it->second, problem->key,
+                           problem->what);
+  }
+  return params;
+}
+
+VehicleParams load_vehicle_file(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    const std::string why =
+        ec ? ec.message()
+           : (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+    throw VehicleFileError(name, 0, "", "cannot read the vehicle file: " + why);
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in || !text) {
+    // An empty file reads as a failed rdbuf copy too; let the parser say "empty".
+    if (!in.is_open() || in.bad()) {
+      throw VehicleFileError(name, 0, "", "cannot read the vehicle file");
+    }
+  }
+  return parse_vehicle_yaml(text.str(), name);
+}
+
+}  // namespace lauv::model
