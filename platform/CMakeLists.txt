@@ -2,6 +2,7 @@
 add_library(lauv_platform
   src/clock.cpp
   src/kernel_preemption.cpp
+  src/memory_lock.cpp
   src/privileges.cpp
   src/rt_thread.cpp
 )

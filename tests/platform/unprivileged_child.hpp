@@ -24,10 +24,9 @@ struct ChildOutcome {
   std::string output;  ///< what the function returned, or a setup failure ("SETUP: ...")
 };
 
-/// Forks; in the child sets each (RLIMIT_*, value) soft and hard limit, drops
-/// to nobody if root, runs `fn` and sends back its result through a pipe.
-inline ChildOutcome run_unprivileged(const std::vector<std::pair<int, rlim_t>>& limits,
-                                     const std::function<std::string()>& fn) {
+/// Forks, runs `fn` in the child and returns what it returned, through a pipe.
+/// The child ends with _exit, so nothing of the test process runs twice.
+inline ChildOutcome run_in_child(const std::function<std::string()>& fn) {
   ChildOutcome outcome;
   int fds[2];
   if (pipe(fds) != 0) {
@@ -43,22 +42,7 @@ inline ChildOutcome run_unprivileged(const std::vector<std::pair<int, rlim_t>>& 
   }
   if (pid == 0) {
     close(fds[0]);
-    std::string out;
-    for (const auto& [resource, value] : limits) {
-      const rlimit lim{value, value};
-      if (setrlimit(static_cast<__rlimit_resource_t>(resource), &lim) != 0) {
-        out = "SETUP: setrlimit(" + std::to_string(resource) + "): " + std::strerror(errno);
-      }
-    }
-    if (out.empty() && geteuid() == 0) {
-      constexpr uid_t kNobody = 65534;
-      if (setgroups(0, nullptr) != 0 || setresgid(kNobody, kNobody, kNobody) != 0 ||
-          setresuid(kNobody, kNobody, kNobody) != 0) {
-        out = std::string("SETUP: dropping to nobody: ") + std::strerror(errno);
-      }
-    }
-    if (out.empty())
-      out = fn();
+    const std::string out = fn();
     const char* p = out.data();
     std::size_t left = out.size();
     while (left > 0) {
@@ -88,6 +72,28 @@ inline ChildOutcome run_unprivileged(const std::vector<std::pair<int, rlim_t>>& 
   outcome.exited_normally = WIFEXITED(status);
   outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return outcome;
+}
+
+/// As run_in_child, but the child first sets each (RLIMIT_*, value) as soft
+/// and hard limit and, if root, drops to nobody (no capabilities left).
+inline ChildOutcome run_unprivileged(const std::vector<std::pair<int, rlim_t>>& limits,
+                                     const std::function<std::string()>& fn) {
+  return run_in_child([&]() -> std::string {
+    for (const auto& [resource, value] : limits) {
+      const rlimit lim{value, value};
+      if (setrlimit(static_cast<__rlimit_resource_t>(resource), &lim) != 0) {
+        return "SETUP: setrlimit(" + std::to_string(resource) + "): " + std::strerror(errno);
+      }
+    }
+    if (geteuid() == 0) {
+      constexpr uid_t kNobody = 65534;
+      if (setgroups(0, nullptr) != 0 || setresgid(kNobody, kNobody, kNobody) != 0 ||
+          setresuid(kNobody, kNobody, kNobody) != 0) {
+        return std::string("SETUP: dropping to nobody: ") + std::strerror(errno);
+      }
+    }
+    return fn();
+  });
 }
 
 }  // namespace lauv::platform::test_support
