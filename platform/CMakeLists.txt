@@ -3,6 +3,7 @@ add_library(lauv_platform
   src/clock.cpp
   src/kernel_preemption.cpp
   src/memory_lock.cpp
+  src/periodic_timer.cpp
   src/privileges.cpp
   src/rt_thread.cpp
 )
