@@ -1,6 +1,7 @@
 # platform/: the POSIX real-time abstraction layer. Knows nothing of vehicles.
 add_library(lauv_platform
   src/clock.cpp
+  src/cpu_time.cpp
   src/kernel_preemption.cpp
   src/memory_lock.cpp
   src/periodic_timer.cpp
