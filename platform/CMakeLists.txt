@@ -3,6 +3,7 @@ add_library(lauv_platform
   src/clock.cpp
   src/cpu_time.cpp
   src/kernel_preemption.cpp
+  src/latency_histogram.cpp
   src/memory_lock.cpp
   src/periodic_timer.cpp
   src/privileges.cpp
@@ -13,4 +14,4 @@ target_include_directories(lauv_platform PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lauv_platform
   PUBLIC Threads::Threads
-  PRIVATE lauv::build_flags PkgConfig::SYSTEMD)
+  PRIVATE lauv::build_flags PkgConfig::SYSTEMD nlohmann_json::nlohmann_json)
