@@ -13,6 +13,9 @@ add_library(lauv_model
   src/analysis/characteristic_polynomial.cpp
   src/analysis/poles.cpp
   src/analysis/routh_hurwitz.cpp
+  src/analysis/vertical_trim.cpp
+  src/analysis/vertical_linearisation.cpp
+  src/analysis/pitch_loop.cpp
 )
 add_library(lauv::model ALIAS lauv_model)
 target_include_directories(lauv_model PUBLIC

@@ -5,3 +5,6 @@ lauv_add_test(model_hydrodynamics_test SOURCES hydrodynamics_test.cpp LIBS lauv:
 lauv_add_test(model_world_test SOURCES world_test.cpp LIBS lauv::model)
 lauv_add_test(model_analysis_routh_hurwitz_test SOURCES analysis_routh_hurwitz_test.cpp LIBS lauv::model)
 lauv_add_test(model_analysis_characteristic_polynomial_test SOURCES analysis_characteristic_polynomial_test.cpp LIBS lauv::model)
+lauv_add_test(model_analysis_vertical_trim_test SOURCES analysis_vertical_trim_test.cpp LIBS lauv::model)
+lauv_add_test(model_analysis_vertical_linearisation_test SOURCES analysis_vertical_linearisation_test.cpp LIBS lauv::model)
+lauv_add_test(model_analysis_pitch_loop_test SOURCES analysis_pitch_loop_test.cpp LIBS lauv::model)
