@@ -1,1 +1,2 @@
 # tools/: command-line programs built on the libraries.
+add_subdirectory(lauvsim)

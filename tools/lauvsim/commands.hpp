@@ -1,0 +1,29 @@
+// The subcommands of the lauvsim tool. Each lives in its own file and adds
+// itself to the application; main.cpp only parses and maps errors to exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+
+namespace lauv::tools {
+
+// Exit codes (sysexits.h where one fits).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;   // the analysis ran but cannot answer (e.g. no equilibrium)
+inline constexpr int kExitUsage = 2;    // bad command line
+inline constexpr int kExitConfig = 78;  // EX_CONFIG: invalid vehicle file
+
+/// Thrown by a command whose analysis cannot give the answer asked for, after
+/// it has printed what it found. main() prints the message and exits kExitFailed.
+class CommandFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// `lauvsim trim`: vertical-plane equilibria and their poles over a list of δs.
+void add_trim_command(CLI::App& app);
+
+/// `lauvsim stability`: the closed pitch loop (paper eq. 7) and the gain search.
+void add_stability_command(CLI::App& app);
+
+}  // namespace lauv::tools
