@@ -7,7 +7,7 @@
 #
 # Frames: body x forward, y starboard, z down; the body origin is the centre of
 # buoyancy (CB). Hydrodynamic coefficients are FORCE coefficients in SNAME notation:
-# the force they produce is coefficient x state (X_u: -2.4 is a surge force -2.4*u).
+# the force they produce is coefficient x state (X_u = -2.4 means a surge force -2.4*u).
 #
 # Every key is required and unknown keys are rejected (lauv::model::load_vehicle_file).
 

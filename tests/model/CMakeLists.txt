@@ -2,6 +2,7 @@ lauv_add_test(model_actuator_dynamics_test SOURCES actuator_dynamics_test.cpp LI
 lauv_add_test(model_random_stream_test SOURCES random_stream_test.cpp LIBS lauv::model)
 lauv_add_test(model_environment_test SOURCES environment_test.cpp LIBS lauv::model)
 lauv_add_test(model_hydrodynamics_test SOURCES hydrodynamics_test.cpp LIBS lauv::model)
+lauv_add_test(model_vehicle_file_test SOURCES vehicle_file_test.cpp LIBS lauv::model)
 lauv_add_test(model_world_test SOURCES world_test.cpp LIBS lauv::model)
 lauv_add_test(model_analysis_routh_hurwitz_test SOURCES analysis_routh_hurwitz_test.cpp LIBS lauv::model)
 lauv_add_test(model_analysis_characteristic_polynomial_test SOURCES analysis_characteristic_polynomial_test.cpp LIBS lauv::model)
