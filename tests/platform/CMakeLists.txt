@@ -9,3 +9,5 @@ lauv_add_test(platform_periodic_timer_test SOURCES periodic_timer_test.cpp LIBS 
   LABELS concurrency)
 lauv_add_test(platform_rt_thread_test SOURCES rt_thread_test.cpp LIBS lauv::platform GTest::gmock
   LABELS concurrency)
+lauv_add_test(platform_spsc_queue_test SOURCES spsc_queue_test.cpp LIBS lauv::platform
+  LABELS concurrency)
