@@ -8,6 +8,7 @@ add_library(lauv_platform
   src/periodic_timer.cpp
   src/privileges.cpp
   src/rt_thread.cpp
+  src/systemd_notify.cpp
 )
 add_library(lauv::platform ALIAS lauv_platform)
 target_include_directories(lauv_platform PUBLIC
