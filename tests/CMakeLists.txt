@@ -16,3 +16,4 @@ endfunction()
 
 add_subdirectory(platform)
 add_subdirectory(model)
+add_subdirectory(tools)
