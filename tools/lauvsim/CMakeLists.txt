@@ -5,6 +5,7 @@ add_executable(lauvsim
   report_format.cpp
   trim_command.cpp
   stability_command.cpp
+  simulate_command.cpp
 )
 target_link_libraries(lauvsim PRIVATE
   lauv::model CLI11::CLI11 nlohmann_json::nlohmann_json lauv::build_flags)

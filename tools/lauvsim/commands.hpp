@@ -26,4 +26,7 @@ void add_trim_command(CLI::App& app);
 /// `lauvsim stability`: the closed pitch loop (paper eq. 7) and the gain search.
 void add_stability_command(CLI::App& app);
 
+/// `lauvsim simulate`: an open-loop run of one vehicle, no daemon and no DDS.
+void add_simulate_command(CLI::App& app);
+
 }  // namespace lauv::tools

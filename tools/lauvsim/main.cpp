@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 the analysis cannot answer, 2 usage error, 78 invalid vehicle file.");
   add_trim_command(app);
   add_stability_command(app);
+  add_simulate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
