@@ -2,6 +2,7 @@
 # reference and the analysis. Knows nothing of DDS or threads.
 add_library(lauv_model
   src/types.cpp
+  src/yaml_reader.cpp
   src/vehicle_file.cpp
   src/hydrodynamics.cpp
   src/random_stream.cpp
@@ -21,5 +22,5 @@ add_library(lauv::model ALIAS lauv_model)
 target_include_directories(lauv_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lauv_model
-  PUBLIC Eigen3::Eigen PkgConfig::ODE
-  PRIVATE lauv::build_flags yaml-cpp)
+  PUBLIC Eigen3::Eigen PkgConfig::ODE yaml-cpp
+  PRIVATE lauv::build_flags)
