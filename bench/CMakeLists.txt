@@ -1,1 +1,4 @@
 # bench/: Google Benchmark programs (figures, never pass/fail).
+add_executable(lauvsim-bench model_bench.cpp)
+target_link_libraries(lauvsim-bench PRIVATE lauv::model lauv::build_flags benchmark::benchmark)
+target_compile_definitions(lauvsim-bench PRIVATE LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
