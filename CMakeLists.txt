@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # Dependencies point one way: platform <- model <- drivers <- daemon (design.md).
 add_subdirectory(platform)
 add_subdirectory(model)
+add_subdirectory(daemon)
 add_subdirectory(tools)
 
 if(LAUV_BUILD_TESTS)

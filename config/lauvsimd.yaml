@@ -1,0 +1,55 @@
+# lauvsimd configuration: one LAUV, real-time loop at 100 Hz.
+# Every key except `vehicles` is optional; the values below are the defaults
+# unless marked otherwise. Relative paths are relative to this file's folder.
+# Check a file with: lauvsimd --config FILE --check-config   (exit 78 if invalid)
+
+mode: realtime          # realtime | fast | lockstep (the command line's --mode overrides)
+speed: 0                # fast mode: times real time; 0 = as fast as possible
+duration: 0             # sim time to run, s; 0 = until stopped (SIGTERM / SIGINT)
+seed: 1                 # master seed: every noise stream derives from it
+# scenario: scenarios/dive.yaml   # timed actuator commands (none by default)
+
+loop:
+  period_ms: 10         # tick period: 100 Hz, the paper's 0.01 s step
+  policy: fifo          # fifo | rr | other: scheduling of the loop thread only
+  priority: 80          # 1..99 for fifo/rr; the unit's LimitRTPRIO must allow it
+  # cpus: [1]           # pin the loop to these CPUs (isolcpus on the vehicle)
+  overrun: skip         # skip: drop missed periods and keep phase | catch_up: run them late
+  realtime: degrade     # required: refuse to start without SCHED_FIFO and locked memory
+                        # degrade: say so loudly and run with what was granted
+  lock_memory: true     # mlockall(MCL_CURRENT | MCL_FUTURE); the unit's LimitMEMLOCK must allow it
+  heap_reserve_mb: 64   # heap prefaulted at start so later allocations do not fault
+  stack_kb: 1024        # loop thread stack, prefaulted
+
+world:
+  integrator: ode       # ode (dWorldStep, the paper's Euler step) | rk4 (reference, no contacts)
+  seabed_collision: false   # ODE contacts with the seabed (off, as in the paper)
+  vehicle_collision: false  # ODE contacts between vehicles
+
+environment:
+  current:
+    mean_ned: [0.0, 0.0, 0.0]  # constant current, NED, m/s
+    sigma: 0.0                 # Gauss-Markov variation per axis, m/s (0: constant)
+    time_constant: 300.0       # s
+  seabed_depth: 40.0           # m below the surface (.inf: none)
+
+vehicles:
+  - name: lauv-1                     # letters, digits, - and _: it names the DDS topics
+    vehicle_file: vehicles/lauv.yaml # the vehicle's parameters
+    origin:                          # WGS-84 position of this vehicle's NED origin
+      latitude_deg: 41.1850          # Porto harbour, where the LAUV was developed
+      longitude_deg: -8.7060
+      altitude_m: 0.0
+    initial:
+      position: [0.0, 0.0, 0.5]      # NED position of the CB, m
+      attitude_deg: [0.0, 0.0, 0.0]  # roll, pitch, yaw
+      velocity: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]  # u v w (m/s) p q r (rad/s)
+      rpm: 0.0                       # propeller
+
+logging:
+  level: info           # trace | debug | info | warn | error
+  sink: auto            # auto (journal under systemd, else stderr) | console | file | journal
+  # file: /var/log/lauvsimd.log    # for sink: file
+
+telemetry:
+  period_s: 1.0         # how often latency/load figures are logged and sent as STATUS=

@@ -1,0 +1,26 @@
+# daemon/: lauvsimd, the process that runs on the vehicle.
+find_package(spdlog REQUIRED)
+
+add_library(lauv_daemon
+  src/daemon_config.cpp
+  src/scenario.cpp
+  src/simulation.cpp
+  src/lockstep_gate.cpp
+  src/telemetry.cpp
+  src/trace_writer.cpp
+  src/loop_runner.cpp
+  src/realtime_setup.cpp
+  src/logging.cpp
+  src/daemon.cpp
+)
+add_library(lauv::daemon ALIAS lauv_daemon)
+target_include_directories(lauv_daemon PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lauv_daemon
+  PUBLIC lauv::model lauv::platform nlohmann_json::nlohmann_json spdlog::spdlog
+  PRIVATE lauv::build_flags PkgConfig::SYSTEMD)
+target_compile_definitions(lauv_daemon PRIVATE LAUVSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(lauvsimd src/main.cpp)
+target_link_libraries(lauvsimd PRIVATE lauv::daemon CLI11::CLI11 lauv::build_flags)
+install(TARGETS lauvsimd RUNTIME DESTINATION ${CMAKE_INSTALL_SBINDIR})

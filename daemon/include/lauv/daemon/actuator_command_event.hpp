@@ -1,0 +1,22 @@
+// A command for one vehicle's actuators that takes effect at a given sim time.
+// Scenario files produce them, and so will the actuator drivers for commands
+// from the network: both enter the step through the same path (design.md,
+// step 1). Plain data, so it crosses threads through an SPSC queue.
+#pragma once
+
+#include <cstdint>
+
+#include "lauv/model/types.hpp"
+
+namespace lauv::daemon {
+
+struct ActuatorCommandEvent {
+  std::int64_t sim_time_ns = 0;  // applied at the first tick boundary at or after it
+  int vehicle = 0;               // index in the configuration's vehicle list
+  bool has_thruster = false;
+  double thruster = 0.0;  // [-1, 1]
+  bool has_fins = false;
+  model::FinAngles fins{};  // rad
+};
+
+}  // namespace lauv::daemon

@@ -1,0 +1,100 @@
+// The daemon's configuration file (YAML): the vehicles and their initial
+// states, the environment, the loop's timing and scheduling, the run mode, the
+// seed, logging and telemetry. config/lauvsimd.yaml is the working default for
+// one LAUV, with every key commented. Loading is all-or-nothing: any problem is
+// a model::ConfigFileError naming the file, the line and the key, and the
+// daemon exits 78 (EX_CONFIG) without starting anything.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lauv/model/vehicle_params.hpp"
+#include "lauv/model/world.hpp"
+#include "lauv/model/yaml_reader.hpp"
+#include "lauv/platform/clock.hpp"
+#include "lauv/platform/periodic_timer.hpp"
+#include "lauv/platform/rt_thread.hpp"
+
+namespace lauv::daemon {
+
+enum class RunMode {
+  kRealtime,  // paced by the wall clock at the period, SCHED_FIFO
+  kFast,      // as fast as possible, or at `speed` times real time
+  kLockstep,  // one tick each time a controller says so
+};
+const char* to_string(RunMode mode) noexcept;
+/// "realtime", "fast" or "lockstep"; nullopt otherwise.
+std::optional<RunMode> parse_run_mode(const std::string& text);
+
+/// What to do when the system refuses SCHED_FIFO or mlockall.
+enum class RealtimeRequirement {
+  kRequired,  // refuse to start, exit 1
+  kDegrade,   // say so loudly and run with what was granted
+};
+
+struct GeodeticOrigin {  // WGS-84 position of the NED origin
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+  double altitude_m = 0.0;
+};
+
+struct VehicleConfig {
+  std::string name;                    // unique; the DDS topics carry it
+  std::filesystem::path vehicle_file;  // resolved against the configuration's folder
+  model::VehicleParams params;         // loaded and validated
+  model::VehicleState initial;         // at the CB
+  double initial_rpm = 0.0;
+  GeodeticOrigin origin;
+};
+
+struct LoopConfig {
+  platform::Duration period = std::chrono::milliseconds(10);
+  platform::SchedPolicy policy = platform::SchedPolicy::kFifo;
+  int priority = 80;
+  std::vector<int> cpus;  // empty: any
+  platform::OverrunPolicy overrun = platform::OverrunPolicy::kSkipMissed;
+  RealtimeRequirement realtime = RealtimeRequirement::kDegrade;
+  bool lock_memory = true;
+  std::size_t heap_reserve_bytes = 64u << 20;
+  std::size_t stack_size = 1u << 20;
+};
+
+enum class LogSink { kAuto, kConsole, kFile, kJournal };
+
+struct LoggingConfig {
+  std::string level = "info";     // trace, debug, info, warn, error
+  LogSink sink = LogSink::kAuto;  // auto: the journal under systemd, else the console
+  std::filesystem::path file;     // for LogSink::kFile
+};
+
+struct TelemetryConfig {
+  platform::Duration period = std::chrono::seconds(1);
+};
+
+struct DaemonConfig {
+  std::string source;  // the file it came from
+  RunMode mode = RunMode::kRealtime;
+  double speed = 0.0;     // fast mode: 0 = as fast as possible, else × real time
+  double duration = 0.0;  // s of sim time; 0 = until stopped
+  std::uint64_t seed = 1;
+  LoopConfig loop;
+  model::WorldConfig world;  // world.step is the loop period
+  std::vector<VehicleConfig> vehicles;
+  std::filesystem::path scenario;  // empty: none
+  LoggingConfig logging;
+  TelemetryConfig telemetry;
+};
+
+/// Loads and validates the file (and every vehicle file it names). Throws
+/// model::ConfigFileError (model::VehicleFileError for a bad vehicle file).
+DaemonConfig load_daemon_config(const std::filesystem::path& path);
+
+/// The same from text in memory; relative paths resolve against `base_dir`.
+DaemonConfig parse_daemon_config(const std::string& yaml, const std::string& source,
+                                 const std::filesystem::path& base_dir);
+
+}  // namespace lauv::daemon

@@ -1,0 +1,65 @@
+// The loop thread's body: calls Simulation::step() when the run mode says so
+// and measures every tick. After start-up it does not allocate, log, lock or
+// block except in clock_nanosleep(TIMER_ABSTIME) (realtime and paced fast
+// modes) or in the lock-step gate (lockstep mode, idle by design). What it
+// produces leaves through SPSC queues: TickSamples for the telemetry, ground
+// truth for the trace, events for the log.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "lauv/daemon/actuator_command_event.hpp"
+#include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/lockstep_gate.hpp"
+#include "lauv/daemon/loop_log.hpp"
+#include "lauv/daemon/simulation.hpp"
+#include "lauv/daemon/tick_sample.hpp"
+#include "lauv/platform/memory_lock.hpp"
+#include "lauv/platform/spsc_queue.hpp"
+
+namespace lauv::daemon {
+
+/// What the loop and the other threads share: flags and counters only.
+struct LoopControl {
+  std::atomic<bool> stop{false};     // finish at the next tick boundary
+  std::atomic<bool> stall{false};    // fault injection: hold the loop (watchdog tests)
+  std::atomic<bool> running{false};  // the first tick is about to run
+  std::atomic<bool> finished{false};
+  std::atomic<std::int64_t> ticks{0};  // heartbeat: ticks completed
+  std::atomic<std::int64_t> trace_dropped{0};
+  std::atomic<std::int64_t> samples_dropped{0};
+  /// Page faults and context switches of the loop thread after its first
+  /// 100 ticks (warm-up) until the end; written once when the loop finishes.
+  platform::ThreadRusage steady_rusage;
+};
+
+struct LoopChannels {
+  platform::SpscQueue<TickSample>* samples = nullptr;             // required
+  platform::SpscQueue<TruthSample>* truth = nullptr;              // null: no trace
+  platform::SpscQueue<ActuatorCommandEvent>* commands = nullptr;  // null: none from outside
+  LoopLog* log = nullptr;                                         // required
+  LockstepGate* gate = nullptr;                                   // lockstep mode
+};
+
+class LoopRunner {
+ public:
+  /// `max_ticks` 0: until stopped.
+  LoopRunner(const DaemonConfig& config, Simulation& sim, LoopControl& control,
+             LoopChannels channels, std::int64_t max_ticks);
+  /// Runs until stopped or max_ticks; call on the loop thread.
+  void run() noexcept;
+
+ private:
+  void run_tick(const TickSample& pacing) noexcept;
+  void publish_truth() noexcept;
+
+  const DaemonConfig& config_;
+  Simulation& sim_;
+  LoopControl& control_;
+  LoopChannels ch_;
+  std::int64_t max_ticks_;
+  bool backpressure_;  // fast/lockstep: wait for the trace writer instead of dropping
+};
+
+}  // namespace lauv::daemon

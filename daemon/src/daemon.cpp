@@ -1,0 +1,430 @@
+#include "lauv/daemon/daemon.hpp"
+
+#include <signal.h>
+#include <spdlog/spdlog.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "lauv/daemon/logging.hpp"
+#include "lauv/daemon/loop_runner.hpp"
+#include "lauv/daemon/realtime_setup.hpp"
+#include "lauv/daemon/scenario.hpp"
+#include "lauv/daemon/simulation.hpp"
+#include "lauv/daemon/telemetry.hpp"
+#include "lauv/daemon/trace_writer.hpp"
+#include "lauv/model/vehicle_file.hpp"
+#include "lauv/platform/systemd_notify.hpp"
+
+namespace lauv::daemon {
+namespace {
+
+using platform::Duration;
+using platform::MonotonicClock;
+
+constexpr std::size_t kSampleQueue = 1 << 16;
+constexpr std::size_t kTruthQueue = 1 << 16;
+constexpr std::size_t kCommandQueue = 1024;
+constexpr auto kSupervisorPeriod = std::chrono::milliseconds(20);
+
+DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
+  DaemonConfig c = load_daemon_config(o.config);
+  if (o.mode)
+    c.mode = *o.mode;
+  if (o.speed)
+    c.speed = *o.speed;
+  if (o.duration)
+    c.duration = *o.duration;
+  if (o.seed) {
+    c.seed = *o.seed;
+    c.world.seed = *o.seed;
+  }
+  if (o.scenario)
+    c.scenario = *o.scenario;
+  if (!c.scenario.empty())
+    scenario = Scenario::load(c.scenario, c.vehicles);
+  return c;
+}
+
+std::int64_t max_ticks_of(const DaemonConfig& c) {
+  if (c.duration <= 0)
+    return 0;
+  return std::llround(c.duration * 1e9 / static_cast<double>(c.loop.period.count()));
+}
+
+void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns) {
+  const double t = static_cast<double>(e.a * period_ns) * 1e-9;
+  switch (e.kind) {
+    case LoopLogKind::kOverrun:
+      spdlog::warn("tick {} (t={:.2f}s) overran: woke {:.0f} us late, {} deadline(s) missed", e.a,
+                   t, static_cast<double>(e.c) * 1e-3, e.b);
+      break;
+    case LoopLogKind::kTraceDropped:
+      spdlog::error("trace queue full at tick {}: {} ground-truth sample(s) dropped so far", e.a,
+                    e.b);
+      break;
+    case LoopLogKind::kCommandsApplied:
+      spdlog::debug("tick {}: {} command(s) applied so far", e.a, e.b);
+      break;
+    case LoopLogKind::kStalled:
+      spdlog::warn("loop held at tick {} (SIGUSR2 fault injection): the watchdog will not be fed",
+                   e.a);
+      break;
+    case LoopLogKind::kResumed:
+      spdlog::warn("loop released at tick {}", e.a);
+      break;
+  }
+}
+
+// Drains the loop's outputs on a non-real-time thread until the loop has
+// finished and everything it produced is written.
+class OutputPump {
+ public:
+  OutputPump(LoopLog& log, platform::SpscQueue<TruthSample>* truth, TraceWriter* trace,
+             const LoopControl& control, std::int64_t period_ns)
+      : log_(log), truth_(truth), trace_(trace), control_(control), period_ns_(period_ns) {}
+
+  void run() {
+    for (;;) {
+      const bool finished = control_.finished.load(std::memory_order_acquire);
+      const bool busy = drain();
+      if (finished && !busy)
+        break;
+      if (!busy)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (trace_) {
+      try {
+        trace_->flush();
+      } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+        failed_ = true;
+      }
+    }
+  }
+  bool failed() const { return failed_; }
+
+ private:
+  bool drain() {
+    bool any = false;
+    LoopLogEvent e;
+    while (log_.pop(e)) {
+      log_loop_event(e, period_ns_);
+      any = true;
+    }
+    if (truth_) {
+      TruthSample s;
+      for (int i = 0; i < 4096 && truth_->try_pop(s); ++i) {
+        trace_->write(s);
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  LoopLog& log_;
+  platform::SpscQueue<TruthSample>* truth_;
+  TraceWriter* trace_;
+  const LoopControl& control_;
+  std::int64_t period_ns_;
+  bool failed_ = false;
+};
+
+void print_summary(std::FILE* out, const DaemonConfig& c, const Simulation& sim,
+                   const TelemetrySnapshot& t, const LoopControl& control,
+                   const TraceWriter* trace) {
+  std::fprintf(out,
+               "lauvsimd summary: mode %s, %d vehicle(s), %lld ticks, sim %.3f s, wall %.3f s, "
+               "real-time factor %.2f\n",
+               to_string(c.mode), sim.vehicle_count(), static_cast<long long>(t.ticks),
+               t.sim_time_s, t.wall_time_s, t.real_time_factor);
+  if (t.wakeup.samples > 0) {
+    std::fprintf(
+        out, "  wake-up latency (us): min %.1f mean %.1f p50 %.1f p99 %.1f p99.9 %.1f max %.1f\n",
+        t.wakeup.min, t.wakeup.mean, t.wakeup.p50, t.wakeup.p99, t.wakeup.p999, t.wakeup.max);
+  } else {
+    std::fprintf(out, "  wake-up latency: not measured (mode %s is not paced by the clock)\n",
+                 to_string(c.mode));
+  }
+  std::fprintf(
+      out, "  execution per tick (us): min %.1f mean %.1f p50 %.1f p99 %.1f p99.9 %.1f max %.1f\n",
+      t.exec.min, t.exec.mean, t.exec.p50, t.exec.p99, t.exec.p999, t.exec.max);
+  std::fprintf(out,
+               "  loop CPU load: mean %.2f%% max %.2f%% of the %.1f ms period; deadline misses "
+               "%lld, overruns %lld\n",
+               t.cpu_load_pct, t.max_cpu_load_pct,
+               static_cast<double>(c.loop.period.count()) * 1e-6,
+               static_cast<long long>(t.deadline_misses), static_cast<long long>(t.overruns));
+  const platform::ThreadRusage& r = control.steady_rusage;
+  std::fprintf(out,
+               "  loop thread after warm-up: %lld minor + %lld major page faults, %lld voluntary + "
+               "%lld involuntary context switches\n",
+               static_cast<long long>(r.minor_faults), static_cast<long long>(r.major_faults),
+               static_cast<long long>(r.voluntary_switches),
+               static_cast<long long>(r.involuntary_switches));
+  if (trace) {
+    std::fprintf(out, "  trace: %lld rows, %lld dropped\n", static_cast<long long>(trace->rows()),
+                 static_cast<long long>(control.trace_dropped.load()));
+  }
+  for (int v = 0; v < sim.vehicle_count(); ++v) {
+    const TruthSample s = sim.truth(v);
+    std::fprintf(
+        out,
+        "  %s: position (%.3f, %.3f, %.3f) m, attitude (%.2f, %.2f, %.2f) deg, u %.3f m/s, "
+        "%.0f rpm\n",
+        c.vehicles[static_cast<std::size_t>(v)].name.c_str(), s.eta[0], s.eta[1], s.eta[2],
+        s.eta[3] * 180 / M_PI, s.eta[4] * 180 / M_PI, s.eta[5] * 180 / M_PI, s.nu[0], s.rpm);
+  }
+  std::fprintf(out, "state-hash: %s\n", sim.state_hash().hex().c_str());
+  std::fflush(out);
+}
+
+nlohmann::json summary_json(const DaemonConfig& c, const Simulation& sim,
+                            const TelemetrySnapshot& t, const LoopControl& control,
+                            const RealtimeReport& rt, const TraceWriter* trace) {
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (int v = 0; v < sim.vehicle_count(); ++v) {
+    const TruthSample s = sim.truth(v);
+    vehicles.push_back({{"name", c.vehicles[static_cast<std::size_t>(v)].name},
+                        {"eta", s.eta},
+                        {"nu", s.nu},
+                        {"rpm", s.rpm},
+                        {"fins", s.fins}});
+  }
+  const platform::ThreadRusage& r = control.steady_rusage;
+  return {{"config", c.source},
+          {"mode", to_string(c.mode)},
+          {"seed", c.seed},
+          {"period_ns", c.loop.period.count()},
+          {"ticks", sim.tick()},
+          {"sim_time_ns", sim.sim_time_ns()},
+          {"state_hash", sim.state_hash().hex()},
+          {"telemetry", t.to_json()},
+          {"realtime",
+           {{"policy", platform::to_string(rt.policy)},
+            {"priority", rt.priority},
+            {"cpus", rt.cpus},
+            {"memory_locked", rt.memory_locked},
+            {"kernel_preemption", platform::to_string(rt.kernel.model)},
+            {"degraded", rt.degraded()},
+            {"refusals", rt.refusals}}},
+          {"loop_thread_after_warmup",
+           {{"minor_faults", r.minor_faults},
+            {"major_faults", r.major_faults},
+            {"voluntary_switches", r.voluntary_switches},
+            {"involuntary_switches", r.involuntary_switches}}},
+          {"trace_rows", trace ? trace->rows() : 0},
+          {"trace_dropped", control.trace_dropped.load()},
+          {"commands_applied", sim.commands_applied()},
+          {"vehicles", vehicles}};
+}
+
+void send(const platform::Status& s, const char* what) {
+  if (!s.ok())
+    spdlog::warn("sd_notify {}: {}", what, s.error().message);
+}
+
+}  // namespace
+
+int run_daemon(const DaemonOptions& options) {
+  Scenario scenario;
+  DaemonConfig config;
+  try {
+    config = load_configuration(options, scenario);
+  } catch (const model::ConfigFileError& e) {
+    std::fprintf(stderr, "lauvsimd: invalid configuration: %s\n", e.what());
+    return kExitConfig;
+  } catch (const model::VehicleFileError& e) {
+    std::fprintf(stderr, "lauvsimd: invalid vehicle file: %s\n", e.what());
+    return kExitConfig;
+  }
+  if (options.check_config) {
+    std::printf("%s: configuration OK: %zu vehicle(s), mode %s, period %.3f ms, seed %llu%s\n",
+                config.source.c_str(), config.vehicles.size(), to_string(config.mode),
+                static_cast<double>(config.loop.period.count()) * 1e-6,
+                static_cast<unsigned long long>(config.seed),
+                config.scenario.empty() ? ""
+                                        : (", scenario " + config.scenario.string() + " (" +
+                                           std::to_string(scenario.events().size()) + " commands)")
+                                              .c_str());
+    return kExitOk;
+  }
+
+  try {
+    const std::string sink = setup_logging(config.logging);
+    spdlog::info("lauvsimd {} starting: {} ({} vehicle(s), mode {}, seed {}), logging to {}",
+                 LAUVSIM_VERSION, config.source, config.vehicles.size(), to_string(config.mode),
+                 config.seed, sink);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lauvsimd: cannot set up logging: %s\n", e.what());
+    return kExitConfig;
+  }
+
+  // Signals are taken synchronously by the supervisor: block them before any
+  // thread exists so every thread inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (int s : {SIGTERM, SIGINT, SIGUSR1, SIGUSR2})
+    sigaddset(&signals, s);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  auto notifier = platform::SystemdNotifier::from_environment();
+  if (!notifier.ok()) {
+    spdlog::error("{}", notifier.error().message);
+    return kExitConfig;
+  }
+
+  RealtimeReport rt;
+  rt.kernel = platform::detect_kernel_preemption();
+  prepare_memory(config, rt);
+  const bool required =
+      config.mode == RunMode::kRealtime && config.loop.realtime == RealtimeRequirement::kRequired;
+  if (required && rt.degraded()) {
+    for (const auto& r : rt.refusals)
+      spdlog::critical("real-time refused: {}", r);
+    spdlog::critical("loop.realtime is 'required': refusing to start");
+    return kExitFailure;
+  }
+
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<TraceWriter> trace;
+  try {
+    sim = std::make_unique<Simulation>(config, scenario);
+    if (!options.trace.empty()) {
+      std::vector<std::string> names;
+      for (const auto& v : config.vehicles)
+        names.push_back(v.name);
+      trace = std::make_unique<TraceWriter>(options.trace, names);
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("cannot start: {}", e.what());
+    return kExitFailure;
+  }
+
+  platform::SpscQueue<TickSample> samples(kSampleQueue);
+  std::unique_ptr<platform::SpscQueue<TruthSample>> truth;
+  if (trace)
+    truth = std::make_unique<platform::SpscQueue<TruthSample>>(kTruthQueue);
+  platform::SpscQueue<ActuatorCommandEvent> commands(kCommandQueue);
+  LoopLog loop_log;
+  LockstepGate gate;
+  LoopControl control;
+  LoopRunner runner(config, *sim, control,
+                    LoopChannels{&samples, truth.get(), &commands, &loop_log, &gate},
+                    max_ticks_of(config));
+  OutputPump pump(loop_log, truth.get(), trace.get(), control, config.loop.period.count());
+  std::thread output([&pump] { pump.run(); });
+
+  Telemetry telemetry(config.loop.period);
+  telemetry.start(MonotonicClock::now());
+  platform::RtThread loop = start_loop_thread(
+      config, [&runner] { runner.run(); }, rt, required);
+  for (const std::string& line : rt.describe())
+    spdlog::info("{}", line);
+  if (!loop.joinable()) {
+    spdlog::critical("cannot start the loop thread; refusing to start");
+    control.finished.store(true);
+    output.join();
+    return kExitFailure;
+  }
+  if (config.mode == RunMode::kRealtime && rt.degraded()) {
+    spdlog::warn(
+        "running DEGRADED: real-time was refused (see above); timing figures will not be those "
+        "of the vehicle. Set loop.realtime: required to refuse instead.");
+  } else if (config.mode != RunMode::kRealtime) {
+    spdlog::info("mode {}: the loop runs SCHED_OTHER; real-time scheduling is for mode realtime",
+                 to_string(config.mode));
+  }
+
+  while (!control.running.load(std::memory_order_acquire)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  send(notifier->ready(), "READY");
+  spdlog::info("ready: world with {} vehicle(s), loop running, period {:.3f} ms",
+               sim->vehicle_count(), static_cast<double>(config.loop.period.count()) * 1e-6);
+
+  const Duration ping = notifier->watchdog_ping_interval().value_or(Duration{0});
+  auto next_telemetry = MonotonicClock::now() + config.telemetry.period;
+  auto next_ping = MonotonicClock::now();
+  std::int64_t ticks_at_last_ping = -1;
+  bool stall_reported = false;
+  const timespec wait{
+      0, std::chrono::duration_cast<std::chrono::nanoseconds>(kSupervisorPeriod).count()};
+  auto drain_samples = [&] {
+    TickSample s;
+    while (samples.try_pop(s))
+      telemetry.record(s);
+  };
+
+  while (!control.finished.load(std::memory_order_acquire)) {
+    siginfo_t info;
+    const int sig = sigtimedwait(&signals, &info, &wait);
+    if (sig == SIGTERM || sig == SIGINT) {
+      spdlog::info("{}: stopping at the next tick boundary", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+      send(notifier->stopping(), "STOPPING");
+      control.stop.store(true, std::memory_order_release);
+      gate.wake();
+    } else if (sig == SIGUSR1) {
+      drain_samples();
+      spdlog::info(
+          "statistics so far: {}",
+          telemetry.total(control.ticks.load() * config.loop.period.count(), MonotonicClock::now())
+              .status_line());
+    } else if (sig == SIGUSR2) {
+      const bool stall = !control.stall.load();
+      control.stall.store(stall, std::memory_order_release);
+      spdlog::warn("SIGUSR2: loop {} (fault injection)", stall ? "held" : "released");
+    }
+    drain_samples();
+    const auto now = MonotonicClock::now();
+    const std::int64_t ticks = control.ticks.load(std::memory_order_acquire);
+    if (now >= next_telemetry) {
+      telemetry.count_dropped(control.samples_dropped.exchange(0));
+      const TelemetrySnapshot t = telemetry.take_interval(ticks * config.loop.period.count(), now);
+      spdlog::info("telemetry: {}", t.status_line());
+      send(notifier->status(t.status_line()), "STATUS");
+      next_telemetry += config.telemetry.period;
+      if (next_telemetry < now)
+        next_telemetry = now + config.telemetry.period;
+    }
+    if (ping.count() > 0 && now >= next_ping) {
+      // Feed the watchdog only if the loop advanced (or waits for a
+      // lock-step permit by design): a stalled loop gets the unit restarted.
+      if (ticks != ticks_at_last_ping || gate.waiting()) {
+        send(notifier->watchdog(), "WATCHDOG");
+        ticks_at_last_ping = ticks;
+        stall_reported = false;
+      } else if (!stall_reported) {
+        spdlog::error("loop stalled at tick {}: not feeding the watchdog", ticks);
+        stall_reported = true;
+      }
+      next_ping = now + ping;
+    }
+  }
+  if (!control.stop.load())
+    send(notifier->stopping(), "STOPPING");
+  loop.join();
+  output.join();
+  drain_samples();
+  telemetry.count_dropped(control.samples_dropped.exchange(0));
+  const TelemetrySnapshot total = telemetry.total(sim->sim_time_ns(), MonotonicClock::now());
+  spdlog::info("finished: {}", total.status_line());
+  print_summary(stdout, config, *sim, total, control, trace.get());
+  if (!options.json_summary.empty()) {
+    std::ofstream f(options.json_summary);
+    f << summary_json(config, *sim, total, control, rt, trace.get()).dump(2) << "\n";
+    if (!f) {
+      spdlog::error("cannot write the JSON summary '{}'", options.json_summary.string());
+      return kExitFailure;
+    }
+  }
+  spdlog::info("state-hash: {}", sim->state_hash().hex());
+  return pump.failed() ? kExitFailure : kExitOk;
+}
+
+}  // namespace lauv::daemon

@@ -1,0 +1,125 @@
+#include "lauv/daemon/loop_runner.hpp"
+
+#include <sched.h>
+#include <time.h>
+
+#include <array>
+#include <optional>
+
+#include "lauv/platform/clock.hpp"
+#include "lauv/platform/cpu_time.hpp"
+#include "lauv/platform/periodic_timer.hpp"
+
+namespace lauv::daemon {
+namespace {
+
+constexpr std::size_t kMaxCommandsPerTick = 64;
+constexpr std::int64_t kWarmupTicks = 100;
+
+void sleep_briefly() noexcept {
+  timespec ts{0, 1'000'000};  // 1 ms
+  clock_nanosleep(CLOCK_MONOTONIC, 0, &ts, nullptr);
+}
+
+}  // namespace
+
+LoopRunner::LoopRunner(const DaemonConfig& config, Simulation& sim, LoopControl& control,
+                       LoopChannels channels, std::int64_t max_ticks)
+    : config_(config),
+      sim_(sim),
+      control_(control),
+      ch_(channels),
+      max_ticks_(max_ticks),
+      backpressure_(config.mode != RunMode::kRealtime) {}
+
+void LoopRunner::publish_truth() noexcept {
+  if (!ch_.truth)
+    return;
+  for (int v = 0; v < sim_.vehicle_count(); ++v) {
+    const TruthSample t = sim_.truth(v);
+    while (!ch_.truth->try_push(t)) {
+      if (!backpressure_ || control_.stop.load(std::memory_order_acquire)) {
+        const auto n = control_.trace_dropped.fetch_add(1, std::memory_order_relaxed) + 1;
+        if (n == 1 || n % 1000 == 0)
+          ch_.log->push({LoopLogKind::kTraceDropped, sim_.tick(), n, 0});
+        break;
+      }
+      sched_yield();  // not real-time: let the writer catch up, lose nothing
+    }
+  }
+}
+
+void LoopRunner::run_tick(const TickSample& pacing) noexcept {
+  if (control_.stall.load(std::memory_order_acquire)) {
+    ch_.log->push({LoopLogKind::kStalled, sim_.tick(), 0, 0});
+    while (control_.stall.load(std::memory_order_acquire) &&
+           !control_.stop.load(std::memory_order_acquire)) {
+      sleep_briefly();
+    }
+    ch_.log->push({LoopLogKind::kResumed, sim_.tick(), 0, 0});
+  }
+  const platform::MonotonicTime t0 = platform::MonotonicClock::now();
+  const platform::Duration cpu0 = platform::thread_cpu_time();
+
+  std::array<ActuatorCommandEvent, kMaxCommandsPerTick> external;
+  std::size_t n = 0;
+  if (ch_.commands) {
+    while (n < external.size() && ch_.commands->try_pop(external[n]))
+      ++n;
+  }
+  sim_.step({external.data(), n});
+  publish_truth();
+
+  TickSample s = pacing;
+  s.tick = sim_.tick();
+  s.exec_ns = (platform::MonotonicClock::now() - t0).count();
+  s.cpu_ns = (platform::thread_cpu_time() - cpu0).count();
+  if (!ch_.samples->try_push(s))
+    control_.samples_dropped.fetch_add(1, std::memory_order_relaxed);
+  control_.ticks.store(sim_.tick(), std::memory_order_release);
+}
+
+void LoopRunner::run() noexcept {
+  const platform::Duration period = config_.loop.period;
+  platform::MonotonicTimeSource clock;
+  std::optional<platform::PeriodicTimer> timer;
+  if (config_.mode == RunMode::kRealtime) {
+    timer.emplace(clock, period, config_.loop.overrun);
+  } else if (config_.mode == RunMode::kFast && config_.speed > 0) {
+    const auto paced = platform::Duration{
+        static_cast<std::int64_t>(static_cast<double>(period.count()) / config_.speed)};
+    timer.emplace(clock, paced > platform::Duration{0} ? paced : platform::Duration{1},
+                  platform::OverrunPolicy::kCatchUp);
+  }
+  control_.running.store(true, std::memory_order_release);
+  platform::ThreadRusage warm{};
+  std::int64_t last_overrun_log_tick = -1'000'000;
+  const std::int64_t ticks_per_second = std::max<std::int64_t>(1, 1'000'000'000 / period.count());
+
+  while (!control_.stop.load(std::memory_order_acquire) &&
+         (max_ticks_ == 0 || sim_.tick() < max_ticks_)) {
+    TickSample pacing;
+    if (timer) {
+      const platform::TickInfo t = timer->wait_next();
+      pacing.paced = true;
+      pacing.wakeup_latency_ns = t.latency.count();
+      pacing.missed_deadlines = t.missed_deadlines;
+      pacing.overrun = t.overrun;
+      if (t.overrun && sim_.tick() - last_overrun_log_tick >= ticks_per_second) {
+        ch_.log->push({LoopLogKind::kOverrun, sim_.tick(), t.missed_deadlines, t.latency.count()});
+        last_overrun_log_tick = sim_.tick();
+      }
+    } else if (config_.mode == RunMode::kLockstep) {
+      if (!ch_.gate->acquire(control_.stop))
+        break;
+    }
+    run_tick(pacing);
+    if (sim_.tick() == kWarmupTicks)
+      warm = platform::read_thread_rusage();
+  }
+  control_.steady_rusage =
+      sim_.tick() > kWarmupTicks ? platform::read_thread_rusage() - warm : platform::ThreadRusage{};
+  control_.finished.store(true, std::memory_order_release);
+}
+
+}  // namespace lauv::daemon
