@@ -19,12 +19,13 @@ build-%: deps
 
 build: build-release
 
-# Until the daemon exists, the main job is a short open-loop mission of the
-# default LAUV through the analysis tool: 60 s at cruise thrust with a dive
-# command on the elevator, printing where the vehicle ends up.
+# The main job: the daemon on the default configuration (one LAUV, 100 Hz
+# real-time loop, degrading gracefully where SCHED_FIFO is not allowed) flying
+# the short scenario config/scenarios/dive.yaml, then printing its summary.
+RUN_DURATION ?= 35
 run: build-release
-	build/release/tools/lauvsim simulate --vehicle config/vehicles/lauv.yaml \
-	  --duration 60 --thrust 8.5 --fins 0,0.1,0,0.1 --initial z=2
+	build/release/daemon/lauvsimd --config config/lauvsimd.yaml \
+	  --scenario config/scenarios/dive.yaml --duration $(RUN_DURATION)
 
 test-release: build-release
 	$(CTEST) --preset release -j2
