@@ -27,6 +27,7 @@ struct ForceBreakdown {
 class HydrodynamicModel {
  public:
   /// Takes a copy of the parameters; they must be valid (vehicle_file.hpp validates).
+  /// Throws std::invalid_argument if M = M_RB + M_A is not positive definite.
   explicit HydrodynamicModel(const VehicleParams& params);
 
   const VehicleParams& params() const { return params_; }
@@ -47,7 +48,10 @@ class HydrodynamicModel {
   /// buoyancy scaled by the submerged fraction of the hull near the surface.
   Vector6 restoring_forces(const Quaternion& attitude, double depth) const;
 
-  /// Fraction (0..1) of the hull's buoyancy acting when its axis is at `depth`.
+  /// Fraction (0..1) of the hull's buoyancy acting when its axis is at `depth`: the
+  /// wet area of the circular cross-section (diameter d), a circular segment. 0 when
+  /// the bottom of the hull is out (depth <= -d/2), 1/2 at depth 0, 1 when the top
+  /// is under (depth >= d/2), monotone in between. The hull is taken as level.
   double submerged_fraction(double depth) const;
 
   /// τ (spec §2.5): propeller thrust and roll moment, and each fin's force at

@@ -35,7 +35,12 @@ VehicleParams parse_vehicle_yaml(std::string_view yaml, const std::string& sourc
 
 /// Checks a parameter set already in memory (the loader calls this; so can
 /// code that edits parameters, e.g. an analysis overriding z_G). Throws
-/// VehicleFileError with line 0 and the offending key.
+/// VehicleFileError with line 0 and the offending key (the file's dotted key).
+/// Checks: every number finite; ρ, g, m, W, B, I_x, I_y, I_z, hull L and d,
+/// thruster n_max, time constant and T_max, servo max angle (< 90°) and rate > 0;
+/// W = m·g (1e-6 relative); M = M_RB + M_A positive definite; diagonal linear and
+/// quadratic damping <= 0; M_uuδs = −x_fin·Z_uuδs and N_uuδr = x_fin·Y_uuδr (1e-6
+/// relative), because fin moments are computed as r_i × F_i; r_fin >= 0.
 void validate_vehicle_params(const VehicleParams& params, const std::string& source_name);
 
 }  // namespace lauv::model
