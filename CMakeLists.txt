@@ -29,6 +29,8 @@ add_subdirectory(platform)
 add_subdirectory(model)
 add_subdirectory(daemon)
 add_subdirectory(tools)
+add_subdirectory(config)   # installs the default configuration and scenarios
+add_subdirectory(systemd)  # installs the unit and its companions
 
 if(LAUV_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,16 @@
+# config/: the daemon's default configuration, the LAUV vehicle file and the
+# example scenarios, installed as
+#   <sysconfdir>/lauvsim/lauvsimd.yaml       (/etc/lauvsim/ for the prefix /usr)
+#   <sysconfdir>/lauvsim/vehicles/lauv.yaml  (lauvsimd.yaml names it relative to itself)
+#   <datadir>/lauvsim/scenarios/*.yaml       (/usr/share/lauvsim/scenarios/)
+include(${PROJECT_SOURCE_DIR}/cmake/lauv_install_dirs.cmake)
+
+# The scenarios are not next to the installed configuration: its commented
+# example `scenario: scenarios/...` is given their installed folder.
+lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsimd.yaml
+  ${LAUV_INSTALL_CONFIGDIR} lauvsimd.yaml lauvsim-config
+  "scenario: scenarios/" "scenario: ${CMAKE_INSTALL_FULL_DATADIR}/lauvsim/scenarios/")
+install(DIRECTORY vehicles/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/vehicles
+  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY scenarios/ DESTINATION ${LAUV_INSTALL_SCENARIODIR}
+  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")

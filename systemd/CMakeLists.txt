@@ -1,0 +1,17 @@
+# systemd/: how lauvsimd runs on the vehicle (docs/deployment.md).
+#   lauvsimd.service  the unit; the file here names the Debian paths and is the
+#                     one `systemd-analyze verify/security` check (tests/systemd)
+#   lauvsim.sysusers  its system user, installed as sysusers.d/lauvsim.conf
+#   lauvsimd.default  /etc/default/lauvsimd, extra command-line options
+# No tmpfiles.d file: the unit's StateDirectory=/LogsDirectory= create
+# /var/lib/lauvsim and /var/log/lauvsim with the right owner at each start.
+include(${PROJECT_SOURCE_DIR}/cmake/lauv_install_dirs.cmake)
+
+lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsimd.service
+  ${LAUV_INSTALL_UNITDIR} lauvsimd.service lauvsim-systemd)
+install(FILES lauvsim.sysusers DESTINATION ${LAUV_INSTALL_SYSUSERSDIR}
+  RENAME lauvsim.conf COMPONENT lauvsim-systemd)
+lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsimd.default
+  ${LAUV_INSTALL_DEFAULTDIR} lauvsimd lauvsim-systemd)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/deployment.md DESTINATION ${CMAKE_INSTALL_DOCDIR}
+  COMPONENT lauvsim-systemd)
