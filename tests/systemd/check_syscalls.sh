@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Every system call lauvsimd makes is allowed by the unit's SystemCallFilter=
+# (@system-service without @privileged and @obsolete, as systemd-analyze
+# syscall-filter expands them). PID 1 here is not systemd, so instead of
+# running the unit this traces the daemon with strace through what it does
+# in service: real-time start (SCHED_FIFO, mlockall, heap reserve), READY=1,
+# STATUS= and WATCHDOG=1 to a notify socket, the journal sink, trace and JSON
+# summary files, SIGUSR1, SIGUSR2 hold and release, SIGTERM.
+#   check_syscalls.sh UNIT LAUVSIMD_BINARY CONFIG_YAML
+# Skipped (77) without systemd-analyze, strace (or ptrace), or python3.
+set -euo pipefail
+unit=$1 binary=$2 config=$3
+for t in systemd-analyze strace python3; do
+  command -v $t >/dev/null || { echo "SKIP: $t not found"; exit 77; }
+done
+strace -f -o /dev/null true 2>/dev/null || { echo "SKIP: strace cannot trace here (ptrace refused)"; exit 77; }
+tmp=$(mktemp -d)
+listener=
+cleanup() { [[ -n $listener ]] && kill "$listener" 2>/dev/null; rm -rf "$tmp"; }
+trap cleanup EXIT
+
+# The unit's filter, read from the unit: allow lists and ~deny lists in order.
+expand() {  # a group or a call -> the calls, recursively
+  if [[ $1 == @* ]]; then
+    systemd-analyze syscall-filter --no-pager "$1" | sed -n 's/^    \([^# ].*\)$/\1/p' |
+      while read -r x; do expand "$x"; done
+  else
+    echo "$1"
+  fi
+}
+: >"$tmp/allowed"
+while read -r line; do
+  if [[ $line == '~'* ]]; then
+    for g in ${line#\~}; do expand "$g"; done | sort -u >"$tmp/deny"
+    comm -23 <(sort -u "$tmp/allowed") "$tmp/deny" >"$tmp/allowed.new"
+  else
+    for g in $line; do expand "$g"; done | cat - "$tmp/allowed" | sort -u >"$tmp/allowed.new"
+  fi
+  mv "$tmp/allowed.new" "$tmp/allowed"
+done < <(sed -n 's/^SystemCallFilter=//p' "$unit")
+echo "the unit allows $(wc -l <"$tmp/allowed") system calls"
+[[ -s $tmp/allowed ]] || { echo "FAIL: no SystemCallFilter= allow list in $unit"; exit 1; }
+
+# A notify socket that only listens, so READY/STATUS/WATCHDOG take their
+# real path.
+python3 - "$tmp/notify" <<'PY' &
+import socket, sys
+s = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+s.bind(sys.argv[1])
+while True:
+    s.recv(4096)
+PY
+listener=$!
+for _ in $(seq 50); do [[ -S $tmp/notify ]] && break; sleep 0.1; done
+
+NOTIFY_SOCKET=$tmp/notify WATCHDOG_USEC=400000 JOURNAL_STREAM=0:0 \
+  strace -f -qq -o "$tmp/strace" "$binary" --config "$config" --duration 0 \
+  --trace "$tmp/trace.csv" --json-summary "$tmp/summary.json" >"$tmp/daemon.log" 2>&1 &
+tracer=$!
+daemon=
+for _ in $(seq 100); do
+  daemon=$(pgrep -P "$tracer" || true)
+  [[ -n $daemon ]] && grep -q 'READY=1' "$tmp/strace" 2>/dev/null && break
+  sleep 0.1
+done
+[[ -n $daemon ]] || { echo "FAIL: lauvsimd did not start"; exit 1; }
+sleep 1.5
+kill -USR1 "$daemon"; sleep 0.5
+kill -USR2 "$daemon"; sleep 1.0
+kill -USR2 "$daemon"; sleep 0.5
+kill -TERM "$daemon"
+set +e
+wait "$tracer"
+rc=$?
+set -e
+echo "lauvsimd under strace exited $rc"
+[[ $rc -eq 0 ]] || { cat "$tmp/daemon.log"; echo "FAIL: lauvsimd exited $rc"; exit 1; }
+
+sed -n 's/^[0-9]\+ \+\([a-z_0-9]\+\)(.*/\1/p' "$tmp/strace" | sort -u >"$tmp/used"
+# execve runs before the filter is in place for the first one; it is in
+# @system-service anyway and listed like the rest.
+echo "lauvsimd used $(wc -l <"$tmp/used") distinct system calls:"
+tr '\n' ' ' <"$tmp/used"
+echo
+missing=$(comm -23 "$tmp/used" "$tmp/allowed")
+if [[ -n $missing ]]; then
+  echo "FAIL: used but not allowed by the unit's SystemCallFilter=: $missing"
+  exit 1
+fi
+echo "all allowed"

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The unit as shipped passes `systemd-analyze verify` without a single
+# complaint about it, scores <= 2.0 in `systemd-analyze security --offline`,
+# and agrees with the daemon's default configuration.
+#   check_unit.sh UNIT LAUVSIMD_BINARY CONFIG_YAML
+# verify needs ExecStart= to exist, so it checks a copy whose ExecStart= names
+# the built binary; User= is not resolved by verify (systemd 252), the user is
+# checked by check_sysusers.sh. Exit 77 (skip) only without systemd-analyze.
+set -euo pipefail
+unit=$1 binary=$2 config=$3
+max_exposure=2.0
+
+if ! command -v systemd-analyze >/dev/null; then
+  echo "SKIP: systemd-analyze not found (Debian package 'systemd', scripts/install-deps)"
+  exit 77
+fi
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+# Same file name: the unit name is lauvsimd.service.
+grep -q '^ExecStart=/usr/sbin/lauvsimd ' "$unit" || bad "ExecStart= does not start /usr/sbin/lauvsimd"
+sed "s|^ExecStart=/usr/sbin/lauvsimd |ExecStart=$binary |" "$unit" >"$tmp/lauvsimd.service"
+
+echo "== systemd-analyze verify (ExecStart=$binary)"
+set +e
+verify_out=$(systemd-analyze verify "$tmp/lauvsimd.service" 2>&1)
+verify_rc=$?
+set -e
+echo "${verify_out:-(no output)}"
+[[ $verify_rc -eq 0 ]] || bad "systemd-analyze verify exited $verify_rc"
+# Other units on the machine may draw remarks; none may be about this one.
+if grep -q 'lauvsimd' <<<"$verify_out"; then bad "systemd-analyze verify complains about the unit"; fi
+
+echo "== systemd-analyze security --offline=yes"
+security_out=$(systemd-analyze security --offline=yes --no-pager "$unit" 2>&1) ||
+  bad "systemd-analyze security exited $?"
+grep -E '^(✗|→)' <<<"$security_out" || true
+score=$(sed -n 's/.*Overall exposure level for lauvsimd\.service: \([0-9.]*\).*/\1/p' <<<"$security_out")
+if [[ -z $score ]]; then
+  echo "$security_out"
+  bad "no 'Overall exposure level for lauvsimd.service' line"
+elif awk -v s="$score" -v m="$max_exposure" 'BEGIN { exit !(s <= m) }'; then
+  echo "exposure $score <= $max_exposure"
+else
+  bad "exposure $score > $max_exposure"
+fi
+
+echo "== the unit and config/lauvsimd.yaml agree"
+value() { sed -n "s/^$1=//p" "$unit" | tail -n1; }
+priority=$(sed -n 's/^ *priority: *\([0-9]*\).*/\1/p' "$config" | head -n1)
+rtprio=$(value LimitRTPRIO)
+[[ -n $priority && -n $rtprio ]] || bad "cannot read loop.priority ($priority) or LimitRTPRIO ($rtprio)"
+if [[ -n $priority && -n $rtprio ]] && ((rtprio < priority)); then
+  bad "LimitRTPRIO=$rtprio is below loop.priority $priority: SCHED_FIFO would be refused"
+fi
+[[ $(value LimitMEMLOCK) == infinity ]] || bad "LimitMEMLOCK is not infinity: mlockall(MCL_FUTURE) would fail"
+# The loop thread alone is raised by the daemon; a unit-wide policy would
+# make every thread FIFO, and RestrictRealtime=yes would refuse the loop.
+[[ -z $(value CPUSchedulingPolicy) ]] || bad "CPUSchedulingPolicy= is set for the whole service"
+[[ $(value RestrictRealtime) == no ]] || bad "RestrictRealtime= is not 'no'"
+[[ $(value Type) == notify && $(value NotifyAccess) == main ]] || bad "not Type=notify with NotifyAccess=main"
+[[ -n $(value WatchdogSec) ]] || bad "no WatchdogSec="
+families=$(value RestrictAddressFamilies)
+for f in AF_UNIX AF_INET AF_INET6 AF_NETLINK; do
+  [[ " $families " == *" $f "* ]] || bad "RestrictAddressFamilies= lacks $f (DDS, sd_notify, journal)"
+done
+[[ -z $(value IPAddressDeny) ]] || bad "IPAddressDeny= is set: DDS needs the network"
+
+exit $fail
