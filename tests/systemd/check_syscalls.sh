@@ -3,7 +3,8 @@
 # (@system-service without @privileged and @obsolete, as systemd-analyze
 # syscall-filter expands them). PID 1 here is not systemd, so instead of
 # running the unit this traces the daemon with strace through what it does
-# in service: real-time start (SCHED_FIFO, mlockall, heap reserve), READY=1,
+# in service: real-time start (SCHED_FIFO pinned to CPU 0, mlockall, heap
+# reserve), READY=1,
 # STATUS= and WATCHDOG=1 to a notify socket, the journal sink, trace and JSON
 # summary files, SIGUSR1, SIGUSR2 hold and release, SIGTERM.
 #   check_syscalls.sh UNIT LAUVSIMD_BINARY CONFIG_YAML
@@ -53,12 +54,17 @@ PY
 listener=$!
 for _ in $(seq 50); do [[ -S $tmp/notify ]] && break; sleep 0.1; done
 
+# The configuration with the loop pinned, so sched_setaffinity is traced too.
+cp -r "$(dirname "$config")/vehicles" "$tmp/"
+sed 's/^\( *\)# cpus: \[1\]/\1cpus: [0]/' "$config" >"$tmp/lauvsimd.yaml"
+grep -q '^ *cpus: \[0\]' "$tmp/lauvsimd.yaml" || { echo "FAIL: cannot pin the loop in a copy of $config"; exit 1; }
+
 NOTIFY_SOCKET=$tmp/notify WATCHDOG_USEC=400000 JOURNAL_STREAM=0:0 \
-  strace -f -qq -o "$tmp/strace" "$binary" --config "$config" --duration 0 \
+  strace -f -qq -o "$tmp/strace" "$binary" --config "$tmp/lauvsimd.yaml" --duration 0 \
   --trace "$tmp/trace.csv" --json-summary "$tmp/summary.json" >"$tmp/daemon.log" 2>&1 &
 tracer=$!
 daemon=
-for _ in $(seq 100); do
+for _ in $(seq 300); do
   daemon=$(pgrep -P "$tracer" || true)
   [[ -n $daemon ]] && grep -q 'READY=1' "$tmp/strace" 2>/dev/null && break
   sleep 0.1
