@@ -89,7 +89,16 @@ VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& b
   }
   std::filesystem::path file = s.text("vehicle_file");
   v.vehicle_file = file.is_absolute() ? file : base_dir / file;
-  v.params = model::load_vehicle_file(v.vehicle_file);
+  try {
+    v.params = model::load_vehicle_file(v.vehicle_file);
+  } catch (const model::VehicleFileError& e) {
+    // A file that could not be read at all (no line, no key) is a mistake in
+    // this configuration: point at the entry that names it. A bad vehicle
+    // file keeps its own file, line and key.
+    if (e.line() != 0 || !e.key().empty())
+      throw;
+    s.fail("vehicle_file", e.what());
+  }
   if (s.has("origin")) {
     const YamlSection o = s.section("origin", {"latitude_deg", "longitude_deg"}, {"altitude_m"});
     v.origin.latitude_deg = o.number("latitude_deg");
