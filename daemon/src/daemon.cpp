@@ -236,11 +236,11 @@ int run_daemon(const DaemonOptions& options) {
   DaemonConfig config;
   try {
     config = load_configuration(options, scenario);
+  } catch (const model::VehicleFileError& e) {  // before its base, ConfigFileError
+    std::fprintf(stderr, "lauvsimd: invalid vehicle file: %s\n", e.what());
+    return kExitConfig;
   } catch (const model::ConfigFileError& e) {
     std::fprintf(stderr, "lauvsimd: invalid configuration: %s\n", e.what());
-    return kExitConfig;
-  } catch (const model::VehicleFileError& e) {
-    std::fprintf(stderr, "lauvsimd: invalid vehicle file: %s\n", e.what());
     return kExitConfig;
   }
   if (options.check_config) {

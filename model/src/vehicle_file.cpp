@@ -4,36 +4,17 @@
 // physical check that fails after parsing still points at the line to fix.
 #include "lauv/model/vehicle_file.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Cholesky>
-#include <charconv>
 #include <cmath>
-#include <fstream>
-#include <initializer_list>
-#include <map>
 #include <numbers>
 #include <optional>
 #include <sstream>
-#include <system_error>
 #include <utility>
-#include <vector>
+
+#include "lauv/model/yaml_reader.hpp"
 
 namespace lauv::model {
 namespace {
-
-std::string format_error(const std::string& file, int line, const std::string& key,
-                         const std::string& what) {
-  std::string out = file;
-  if (line > 0) {
-    out += ":" + std::to_string(line);
-  }
-  out += ": ";
-  if (!key.empty()) {
-    out += key + ": ";
-  }
-  return out + what;
-}
 
 std::string num(double x) {
   std::ostringstream s;
@@ -262,205 +243,20 @@ std::optional<Problem> find_problem(const VehicleParams& p) {
 }
 
 // ---------------------------------------------------------------------------
-// Parsing. A Section is one YAML mapping whose exact set of keys is known.
+// Parsing: the schema, one line per key (the strict reading is model::YamlSection).
 
-struct Context {
-  std::string source;
-  std::map<std::string, int> lines;  // dotted key -> 1-based line of its value
-};
+constexpr YamlSection::Keys kTopKeys = {"name",       "water_density", "gravity", "mass",
+                                        "added_mass", "damping",       "lift",    "fins",
+                                        "thruster",   "hull"};
 
-[[noreturn]] void fail(const Context& ctx, int line, const std::string& key,
-                       const std::string& what) {
-  throw VehicleFileError(ctx.source, line, key, what);
-}
-
-int line_of(const YAML::Node& node) {
-  return node.Mark().is_null() ? 0 : node.Mark().line + 1;
-}
-
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "nothing";
-    case YAML::NodeType::Sequence:
-      return "a sequence";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
-    default:
-      return "an undefined value";
-  }
-}
-
-double parse_number(Context& ctx, const YAML::Node& node, const std::string& key, int line) {
-  if (!node.IsScalar()) {
-    fail(ctx, line, key, "expected a number, got " + describe(node));
-  }
-  const std::string& text = node.Scalar();
-  const std::string& tag = node.Tag();
-  if (tag == "!" || tag == "tag:yaml.org,2002:str") {
-    fail(ctx, line, key, "expected a number, got the string '" + text + "' (remove the quotes)");
-  }
-  if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int") {
-    fail(ctx, line, key, "expected a number, got a value tagged " + tag);
-  }
-  // YAML's spellings of the non-finite floats.
-  static const char* const kNonFinite[] = {".nan",  ".NaN",  ".NAN",  ".inf",  ".Inf",  ".INF",
-                                           "+.inf", "+.Inf", "+.INF", "-.inf", "-.Inf", "-.INF"};
-  for (const char* s : kNonFinite) {
-    if (text == s) {
-      fail(ctx, line, key, "expected a finite number, got '" + text + "'");
-    }
-  }
-  std::string_view digits = text;
-  if (!digits.empty() && digits.front() == '+') {
-    digits.remove_prefix(1);
-  }
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (ec == std::errc::result_out_of_range) {
-    fail(ctx, line, key, "expected a finite number, got '" + text + "' (out of range)");
-  }
-  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty()) {
-    fail(ctx, line, key, "expected a number, got '" + text + "'");
-  }
-  if (!std::isfinite(value)) {
-    fail(ctx, line, key, "expected a finite number, got '" + text + "'");
-  }
-  return value;
-}
-
-class Section {
- public:
-  Section(Context& ctx, const YAML::Node& node, std::string path, int line,
-          std::initializer_list<const char*> keys)
-      : ctx_(ctx), path_(std::move(path)), line_(line) {
-    for (const char* k : keys) {
-      entries_.push_back(Entry{k, YAML::Node(), 0, false});
-    }
-    const std::string where = path_.empty() ? std::string("the file") : path_;
-    if (!node.IsMap()) {
-      fail(ctx_, line_, path_,
-           "expected a mapping of keys (" + key_list() + "), got " + describe(node));
-    }
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node k = it->first;  // a copy: it-> returns a temporary proxy
-      const int key_line = line_of(k);
-      if (!k.IsScalar()) {
-        fail(ctx_, key_line, path_, "keys must be plain names, got " + describe(k));
-      }
-      const std::string name = k.Scalar();
-      Entry* e = find(name);
-      if (e == nullptr) {
-        fail(ctx_, key_line, child(name),
-             "unknown key (a typo?); " + where + " has the keys " + key_list());
-      }
-      if (e->present) {
-        fail(ctx_, key_line, child(name),
-             "duplicate key (first given on line " + std::to_string(e->line) + ")");
-      }
-      e->value = YAML::Node(it->second);
-      e->line = key_line;
-      e->present = true;
-    }
-  }
-
-  double number(const char* key) {
-    const Entry& e = get(key);
-    ctx_.lines[child(key)] = e.line;
-    return parse_number(ctx_, e.value, child(key), e.line);
-  }
-
-  Vector3 vector3(const char* key) {
-    const Entry& e = get(key);
-    const std::string path = child(key);
-    ctx_.lines[path] = e.line;
-    if (!e.value.IsSequence() || e.value.size() != 3) {
-      const std::string got = e.value.IsSequence()
-                                  ? "a sequence of " + std::to_string(e.value.size())
-                                  : describe(e.value);
-      fail(ctx_, e.line, path, "expected a sequence of 3 numbers [x, y, z], got " + got);
-    }
-    Vector3 out;
-    for (int i = 0; i < 3; ++i) {
-      const YAML::Node item = e.value[static_cast<std::size_t>(i)];
-      const int item_line = line_of(item) > 0 ? line_of(item) : e.line;
-      out(i) = parse_number(ctx_, item, path + "[" + std::to_string(i) + "]", item_line);
-    }
-    return out;
-  }
-
-  std::string text(const char* key) {
-    const Entry& e = get(key);
-    ctx_.lines[child(key)] = e.line;
-    if (!e.value.IsScalar()) {
-      fail(ctx_, e.line, child(key), "expected a text value, got " + describe(e.value));
-    }
-    return e.value.Scalar();
-  }
-
-  Section section(const char* key, std::initializer_list<const char*> keys) {
-    const Entry& e = get(key);
-    ctx_.lines[child(key)] = e.line;
-    return Section(ctx_, e.value, child(key), e.line, keys);
-  }
-
- private:
-  struct Entry {
-    const char* key;
-    YAML::Node value;
-    int line;
-    bool present;
-  };
-
-  Entry* find(const std::string& name) {
-    for (Entry& e : entries_) {
-      if (name == e.key) {
-        return &e;
-      }
-    }
-    return nullptr;
-  }
-
-  const Entry& get(const char* key) {
-    Entry* e = find(key);
-    if (e == nullptr || !e->present) {
-      fail(ctx_, line_, child(key),
-           "missing key" + (path_.empty() ? std::string() : " in " + path_));
-    }
-    return *e;
-  }
-
-  std::string child(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
-
-  std::string key_list() const {
-    std::string out;
-    for (const Entry& e : entries_) {
-      out += out.empty() ? "" : ", ";
-      out += e.key;
-    }
-    return out;
-  }
-
-  Context& ctx_;
-  std::string path_;
-  int line_;
-  std::vector<Entry> entries_;
-};
-
-VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
+VehicleParams parse_document(const YamlSection& top) {
   VehicleParams p;
-  Section top(ctx, root, "", 1,
-              {"name", "water_density", "gravity", "mass", "added_mass", "damping", "lift", "fins",
-               "thruster", "hull"});
   p.name = top.text("name");
   p.water_density = top.number("water_density");
   p.gravity = top.number("gravity");
 
-  Section mass = top.section("mass", {"mass", "weight", "buoyancy", "r_g", "I_x", "I_y", "I_z"});
+  const YamlSection mass =
+      top.section("mass", {"mass", "weight", "buoyancy", "r_g", "I_x", "I_y", "I_z"});
   p.mass.mass = mass.number("mass");
   p.mass.weight = mass.number("weight");
   p.mass.buoyancy = mass.number("buoyancy");
@@ -469,7 +265,7 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
   p.mass.I_y = mass.number("I_y");
   p.mass.I_z = mass.number("I_z");
 
-  Section added =
+  const YamlSection added =
       top.section("added_mass", {"X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot"});
   p.added_mass.X_udot = added.number("X_udot");
   p.added_mass.Y_vdot = added.number("Y_vdot");
@@ -478,8 +274,8 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
   p.added_mass.M_qdot = added.number("M_qdot");
   p.added_mass.N_rdot = added.number("N_rdot");
 
-  Section damping = top.section("damping", {"linear", "quadratic"});
-  Section lin = damping.section(
+  const YamlSection damping = top.section("damping", {"linear", "quadratic"});
+  const YamlSection lin = damping.section(
       "linear", {"X_u", "Y_v", "Z_w", "K_p", "M_q", "N_r", "Y_r", "Z_q", "M_w", "N_v"});
   LinearDamping& dl = p.linear_damping;
   dl.X_u = lin.number("X_u");
@@ -492,8 +288,8 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
   dl.Z_q = lin.number("Z_q");
   dl.M_w = lin.number("M_w");
   dl.N_v = lin.number("N_v");
-  Section quad = damping.section("quadratic", {"X_uu", "Y_vv", "Z_ww", "K_pp", "M_qq", "N_rr",
-                                               "Y_rr", "Z_qq", "M_ww", "N_vv"});
+  const YamlSection quad = damping.section("quadratic", {"X_uu", "Y_vv", "Z_ww", "K_pp", "M_qq",
+                                                         "N_rr", "Y_rr", "Z_qq", "M_ww", "N_vv"});
   QuadraticDamping& dq = p.quadratic_damping;
   dq.X_uu = quad.number("X_uu");
   dq.Y_vv = quad.number("Y_vv");
@@ -506,7 +302,7 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
   dq.M_ww = quad.number("M_ww");
   dq.N_vv = quad.number("N_vv");
 
-  Section lift =
+  const YamlSection lift =
       top.section("lift", {"Y_uv", "Z_uw", "Y_ur", "Z_uq", "M_uw", "N_uv", "M_uq", "N_ur"});
   p.lift.Y_uv = lift.number("Y_uv");
   p.lift.Z_uw = lift.number("Z_uw");
@@ -517,8 +313,8 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
   p.lift.M_uq = lift.number("M_uq");
   p.lift.N_ur = lift.number("N_ur");
 
-  Section fins = top.section("fins", {"Y_uudr", "Z_uuds", "N_uudr", "M_uuds", "x_fin", "r_fin",
-                                      "max_angle_deg", "max_rate_deg_s"});
+  const YamlSection fins = top.section("fins", {"Y_uudr", "Z_uuds", "N_uudr", "M_uuds", "x_fin",
+                                                "r_fin", "max_angle_deg", "max_rate_deg_s"});
   p.fins.Y_uudr = fins.number("Y_uudr");
   p.fins.Z_uuds = fins.number("Z_uuds");
   p.fins.N_uudr = fins.number("N_uudr");
@@ -528,13 +324,14 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
   p.fins.max_angle = fins.number("max_angle_deg") * kDegToRad;
   p.fins.max_rate = fins.number("max_rate_deg_s") * kDegToRad;
 
-  Section thruster = top.section("thruster", {"max_rpm", "time_constant", "max_thrust", "K_prop"});
+  const YamlSection thruster =
+      top.section("thruster", {"max_rpm", "time_constant", "max_thrust", "K_prop"});
   p.thruster.max_rpm = thruster.number("max_rpm");
   p.thruster.time_constant = thruster.number("time_constant");
   p.thruster.max_thrust = thruster.number("max_thrust");
   p.thruster.K_prop = thruster.number("K_prop");
 
-  Section hull = top.section("hull", {"length", "diameter"});
+  const YamlSection hull = top.section("hull", {"length", "diameter"});
   p.hull.length = hull.number("length");
   p.hull.diameter = hull.number("diameter");
   return p;
@@ -543,10 +340,7 @@ VehicleParams parse_document(Context& ctx, const YAML::Node& root) {
 }  // namespace
 
 VehicleFileError::VehicleFileError(std::string file, int line, std::string key, std::string what)
-    : std::runtime_error(format_error(file, line, key, what)),
-      file_(std::move(file)),
-      line_(line),
-      key_(std::move(key)) {}
+    : ConfigFileError(std::move(file), line, std::move(key), std::move(what)) {}
 
 void validate_vehicle_params(const VehicleParams& params, const std::string& source_name) {
   if (auto problem = find_problem(params)) {
@@ -555,51 +349,29 @@ void validate_vehicle_params(const VehicleParams& params, const std::string& sou
 }
 
 VehicleParams parse_vehicle_yaml(std::string_view yaml, const std::string& source_name) {
-  Context ctx{source_name, {}};
-  VehicleParams params;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(yaml));
-    if (docs.empty()) {
-      fail(ctx, 0, "", "the file is empty; expected a mapping of vehicle parameters");
+    const YamlSection top = YamlSection::parse(yaml, source_name, kTopKeys);
+    const VehicleParams params = parse_document(top);
+    if (auto problem = find_problem(params)) {
+      throw VehicleFileError(source_name, top.line_of_path(problem->key), problem->key,
+                             problem->what);
     }
-    if (docs.size() > 1) {
-      fail(ctx, line_of(docs[1]), "",
-           "expected one YAML document, got " + std::to_string(docs.size()));
-    }
-    params = parse_document(ctx, docs[0]);
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const std::string column =
-        e.mark.is_null() ? "" : " (column " + std::to_string(e.mark.column + 1) + ")";
-    throw VehicleFileError(source_name, line, "", "malformed YAML: " + e.msg + column);
+    return params;
+  } catch (const VehicleFileError&) {
+    throw;
+  } catch (const ConfigFileError& e) {
+    throw VehicleFileError(e.file(), e.line(), e.key(), e.problem());
   }
-  if (auto problem = find_problem(params)) {
-    const auto it = ctx.lines.find(problem->key);
-    throw VehicleFileError(source_name, it == ctx.lines.end() ? 0 : it->second, problem->key,
-                           problem->what);
-  }
-  return params;
 }
 
 VehicleParams load_vehicle_file(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    const std::string why =
-        ec ? ec.message()
-           : (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-    throw VehicleFileError(name, 0, "", "cannot read the vehicle file: " + why);
+  try {
+    return parse_vehicle_yaml(read_config_file(path, "vehicle file"), path.string());
+  } catch (const VehicleFileError&) {
+    throw;
+  } catch (const ConfigFileError& e) {
+    throw VehicleFileError(e.file(), e.line(), e.key(), e.problem());
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in || !text) {
-    // An empty file reads as a failed rdbuf copy too; let the parser say "empty".
-    if (!in.is_open() || in.bad()) {
-      throw VehicleFileError(name, 0, "", "cannot read the vehicle file");
-    }
-  }
-  return parse_vehicle_yaml(text.str(), name);
 }
 
 }  // namespace lauv::model

@@ -10,20 +10,15 @@
 #include <string_view>
 
 #include "lauv/model/vehicle_params.hpp"
+#include "lauv/model/yaml_reader.hpp"
 
 namespace lauv::model {
 
-class VehicleFileError : public std::runtime_error {
+/// A bad vehicle file: a ConfigFileError ("file:line: key: problem") of its own
+/// type, so callers can tell a vehicle file from the file that named it.
+class VehicleFileError : public ConfigFileError {
  public:
   VehicleFileError(std::string file, int line, std::string key, std::string what);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }               // 1-based; 0 when the file could not be read
-  const std::string& key() const { return key_; }  // dotted path, e.g. "damping.linear.X_u"
-
- private:
-  std::string file_;
-  int line_;
-  std::string key_;
 };
 
 /// Reads and validates a vehicle file. Throws VehicleFileError.
