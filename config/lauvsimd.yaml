@@ -49,7 +49,7 @@ vehicles:
 logging:
   level: info           # trace | debug | info | warn | error
   sink: auto            # auto (journal under systemd, else stderr) | console | file | journal
-  # file: /var/log/lauvsimd.log    # for sink: file
+  # file: /var/log/lauvsim/lauvsimd.log   # for sink: file (LogsDirectory= of the unit)
 
 telemetry:
   period_s: 1.0         # how often latency/load figures are logged and sent as STATUS=
