@@ -324,8 +324,13 @@ int run_daemon(const DaemonOptions& options) {
   telemetry.start(MonotonicClock::now());
   platform::RtThread loop = start_loop_thread(
       config, [&runner] { runner.run(); }, rt, required);
-  for (const std::string& line : rt.describe())
-    spdlog::info("{}", line);
+  for (const std::string& line : rt.describe()) {
+    if (line.starts_with("refused:")) {
+      spdlog::warn("{}", line);
+    } else {
+      spdlog::info("{}", line);
+    }
+  }
   if (!loop.joinable()) {
     spdlog::critical("cannot start the loop thread; refusing to start");
     control.finished.store(true);
