@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -291,6 +292,60 @@ TEST_F(LauvsimCli, HelpDocumentsUnitsAndExitsZero) {
   const RunResult stab = run({"stability", "--help"});
   EXPECT_EQ(stab.exit_code, 0);
   EXPECT_NE(stab.out.find("41"), std::string::npos);
+}
+
+// `simulate` and `trim` reach the same point by two routes: time integration
+// of the world, and Newton on the force balance. The vertical-plane analysis
+// ignores the propeller's roll moment, so the vehicle file gets K_prop = 0.
+TEST_F(LauvsimCli, SimulateSettlesOnTrimEquilibrium) {
+  std::string text = slurp(kVehicle);
+  const std::string from = "K_prop: -0.06";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "K_prop: 0.0");
+  const std::string vehicle = write_file("vertical.yaml", text).string();
+  for (const std::string ds : {"-0.05", "0", "0.1"}) {
+    const json trim =
+        run_json({"trim", "--vehicle", vehicle, "--thrust", "8.5", "--ds", ds, "--json"});
+    const json& p = trim["points"][0];
+    ASSERT_TRUE(p["equilibrium"].get<bool>()) << ds;
+    for (const std::string integrator : {"ode", "rk4"}) {
+      const json sim = run_json({"simulate", "--vehicle", vehicle, "--duration", "300", "--thrust",
+                                 "8.5", "--fins", "0," + ds + ",0," + ds, "--integrator",
+                                 integrator, "--initial", "z=1000,u=1", "--json"});
+      const json& f = sim["final"];
+      EXPECT_NEAR(f["nu"][0].get<double>(), p["u"].get<double>(), 1e-4) << ds << integrator;
+      EXPECT_NEAR(f["nu"][2].get<double>(), p["w"].get<double>(), 1e-4) << ds << integrator;
+      EXPECT_NEAR(f["theta_deg"].get<double>(), p["theta_deg"].get<double>(), 1e-4 * 180 / M_PI)
+          << ds << integrator;
+      EXPECT_NEAR(f["zdot"].get<double>(), p["zdot"].get<double>(), 1e-4) << ds << integrator;
+    }
+  }
+}
+
+TEST_F(LauvsimCli, SimulateWritesOneCsvRowPerStepAndRejectsBadInput) {
+  const fs::path csv = dir_ / "run.csv";
+  const RunResult ok = run({"simulate", "--vehicle", kVehicle, "--duration", "1", "--thrust", "8",
+                            "--csv", csv.string()});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,rpm,thrust,fin0,fin1,fin2,fin3");
+  int rows = 0;
+  while (std::getline(in, line))
+    ++rows;
+  EXPECT_EQ(rows, 101);  // t = 0 and 100 steps of 0.01 s
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--fins", "0,0,0"},
+                                              {"--fins", "0,nan,0,0"},
+                                              {"--initial", "z=abc"},
+                                              {"--initial", "depth=3"},
+                                              {"--thruster-cmd", "1.5"},
+                                              {"--dt", "0"}}) {
+    std::vector<std::string> args = {"simulate", "--vehicle", kVehicle, "--duration", "1"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << bad[0] << " " << bad[1] << "\n" << r.err;
+  }
 }
 
 }  // namespace
