@@ -201,12 +201,19 @@ const char* to_string(SchedPolicy policy) noexcept {
   return "SCHED_OTHER";
 }
 
-Status check_thread_config(const ThreadConfig& config) {
+// What applies to any thread, new or calling: policy and priority, name, CPUs.
+static Status check_scheduling_name_and_cpus(const ThreadConfig& config) {
   if (auto s = check_scheduling(config); !s)
     return s;
   if (auto s = check_name(config.name); !s)
     return s;
   if (auto s = check_cpus(config.cpus); !s)
+    return s;
+  return {};
+}
+
+Status check_thread_config(const ThreadConfig& config) {
+  if (auto s = check_scheduling_name_and_cpus(config); !s)
     return s;
   const auto min_stack = static_cast<std::size_t>(sysconf(_SC_THREAD_STACK_MIN));
   if (config.stack_size < min_stack + kStackPrefaultMargin) {
@@ -304,11 +311,7 @@ void RtThread::join() noexcept {
 }
 
 Status apply_to_calling_thread(const ThreadConfig& config) {
-  if (auto s = check_scheduling(config); !s)
-    return s;
-  if (auto s = check_name(config.name); !s)
-    return s;
-  if (auto s = check_cpus(config.cpus); !s)
+  if (auto s = check_scheduling_name_and_cpus(config); !s)
     return s;
 
   const pthread_t self = pthread_self();
