@@ -1,0 +1,98 @@
+// The daemon configuration the tests start from: config/lauvsimd.yaml as
+// shipped, with its vehicle file made absolute so the text works from any
+// folder, plus small edits. Every edit must match exactly once, so a change
+// to the shipped file makes a test fail loudly instead of quietly testing
+// something else. Expected line numbers are found in the edited text itself,
+// not taken from the code under test.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "test_dir.hpp"
+
+namespace lauv::daemon::test_support {
+
+inline const std::string kVehicleFile = LAUV_SOURCE_DIR "/config/vehicles/lauv.yaml";
+
+/// `text` with the single occurrence of `from` replaced by `to`.
+inline std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' does not occur exactly once in the configuration text";
+    return text;
+  }
+  return text.replace(at, from.size(), to);
+}
+
+/// Replaces the one line that starts with `prefix` (e.g. "  period_ms:") by
+/// `prefix` + " " + `value`; its comment goes.
+inline std::string set_key(std::string text, const std::string& prefix, const std::string& value) {
+  std::size_t found = std::string::npos;
+  int matches = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    if (text.compare(start, prefix.size(), prefix) == 0) {
+      found = start;
+      ++matches;
+    }
+    if (end == std::string::npos)
+      break;
+    start = end + 1;
+  }
+  if (matches != 1) {
+    ADD_FAILURE() << "no single line starts with '" << prefix << "' (" << matches << " do)";
+    return text;
+  }
+  const std::size_t end = text.find('\n', found);
+  return text.replace(found, (end == std::string::npos ? text.size() : end) - found,
+                      prefix + " " + value);
+}
+
+/// 1-based number of the first line containing `needle`; 0 if none does.
+inline int line_of(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  if (at == std::string::npos)
+    return 0;
+  int line = 1;
+  for (std::size_t i = 0; i < at; ++i)
+    line += text[i] == '\n' ? 1 : 0;
+  return line;
+}
+
+/// config/lauvsimd.yaml with the absolute vehicle file.
+inline std::string default_config_text() {
+  return replace_once(read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml"),
+                      "vehicle_file: vehicles/lauv.yaml", "vehicle_file: " + kVehicleFile);
+}
+
+/// The default for runs of the binary: mode fast, STATUS/telemetry every 0.1 s.
+inline std::string fast_config_text() {
+  std::string text = set_key(default_config_text(), "mode:", "fast");
+  return set_key(text, "  period_s:", "0.1");
+}
+
+/// Adds a vehicle (LAUV file) after the existing ones, `north` m ahead.
+inline std::string add_vehicle(const std::string& text, const std::string& name, double north) {
+  return replace_once(text, "\nlogging:",
+                      "\n  - name: " + name + "\n    vehicle_file: " + kVehicleFile +
+                          "\n    initial:\n      position: [" + std::to_string(north) +
+                          ", 0.0, 0.5]\n\nlogging:");
+}
+
+/// A varying ocean current: its Gauss-Markov stream is the one random source
+/// the seed drives before the sensors exist (model/src/world.cpp).
+inline std::string with_random_current(const std::string& text) {
+  return set_key(text, "    sigma:", "0.05");
+}
+
+/// A short open-loop scenario for lauv-1 with commands through the first 1.5 s.
+inline const char* const kShortScenario =
+    "commands:\n"
+    "  - {t: 0.0, vehicle: lauv-1, thruster: 0.77}\n"
+    "  - {t: 0.5, vehicle: lauv-1, fins_deg: [0, 8, 0, 8]}\n"
+    "  - {t: 1.2, vehicle: lauv-1, fins_deg: [5, 0, -5, 0]}\n"
+    "  - {t: 1.5, vehicle: lauv-1, thruster: 0.3}\n";
+
+}  // namespace lauv::daemon::test_support

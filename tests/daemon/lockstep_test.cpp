@@ -1,0 +1,189 @@
+// The lock-step mechanism in-process: the gate alone (permits, waiting, stop),
+// then the gate driving a LoopRunner on its own thread: N permits run exactly
+// N ticks and the loop then waits, stop wakes it, and a lock-step run of K
+// ticks hashes like a fast run of K ticks.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <thread>
+
+#include "config_text.hpp"
+#include "lauv/daemon/lockstep_gate.hpp"
+#include "lauv/daemon/loop_runner.hpp"
+#include "test_dir.hpp"
+
+namespace lauv::daemon {
+namespace {
+
+using namespace std::chrono_literals;
+using namespace test_support;
+
+// Polls `done` until true or a generous timeout (only there so that a broken
+// gate fails instead of hanging; no test depends on how fast this is).
+bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout = 60s) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= deadline)
+      return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+TEST(LockstepGate, GrantedPermitsAreTakenWithoutWaiting) {
+  LockstepGate gate;
+  const std::atomic<bool> stop{false};
+  gate.grant(3);
+  EXPECT_EQ(gate.granted(), 3);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_TRUE(gate.acquire(stop));
+  EXPECT_FALSE(gate.waiting());
+  gate.grant(0);  // nothing
+  gate.grant(-2);
+  EXPECT_EQ(gate.granted(), 3);
+}
+
+TEST(LockstepGate, AcquireReturnsFalseWhenStoppedWithoutPermits) {
+  LockstepGate gate;
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(gate.acquire(stop));
+  EXPECT_FALSE(gate.waiting());
+}
+
+TEST(LockstepGate, AcquireWaitsForAGrantFromAnotherThread) {
+  LockstepGate gate;
+  const std::atomic<bool> stop{false};
+  std::atomic<int> result{-1};
+  std::thread loop([&] { result = gate.acquire(stop) ? 1 : 0; });
+  ASSERT_TRUE(eventually([&] { return gate.waiting(); }));
+  EXPECT_EQ(result.load(), -1);
+  gate.grant(1);
+  loop.join();
+  EXPECT_EQ(result.load(), 1);
+  EXPECT_FALSE(gate.waiting());
+}
+
+TEST(LockstepGate, WakeReleasesAWaitingAcquireOnceStopIsSet) {
+  LockstepGate gate;
+  std::atomic<bool> stop{false};
+  std::atomic<int> result{-1};
+  std::thread loop([&] { result = gate.acquire(stop) ? 1 : 0; });
+  ASSERT_TRUE(eventually([&] { return gate.waiting(); }));
+  stop = true;
+  gate.wake();
+  loop.join();
+  EXPECT_EQ(result.load(), 0);
+  EXPECT_FALSE(gate.waiting());
+}
+
+// A Simulation and a LoopRunner as the daemon wires them, without the daemon.
+class Loop {
+ public:
+  Loop(const std::string& mode, std::int64_t max_ticks)
+      : config_(
+            parse_daemon_config(with_random_current(set_key(default_config_text(), "mode:", mode)),
+                                "config.yaml", LAUV_SOURCE_DIR "/config")),
+        scenario_(Scenario::parse(kShortScenario, "scenario.yaml", config_.vehicles)),
+        sim_(config_, scenario_),
+        runner_(config_, sim_, control_, LoopChannels{&samples_, nullptr, nullptr, &log_, &gate_},
+                max_ticks) {}
+  ~Loop() {
+    if (thread_.joinable()) {
+      stop();
+      thread_.join();
+    }
+  }
+  void start() {
+    thread_ = std::thread([this] { runner_.run(); });
+  }
+  void run_here() { runner_.run(); }
+  void stop() {
+    control_.stop = true;
+    gate_.wake();
+  }
+  bool join() {
+    const bool ended = eventually([this] { return control_.finished.load(); });
+    if (ended)
+      thread_.join();
+    return ended;
+  }
+  LockstepGate& gate() { return gate_; }
+  const LoopControl& control() const { return control_; }
+  std::int64_t ticks() const { return control_.ticks.load(); }
+  // Only once the loop has finished.
+  const Simulation& sim() const { return sim_; }
+
+ private:
+  DaemonConfig config_;
+  Scenario scenario_;
+  Simulation sim_;
+  LoopControl control_;
+  platform::SpscQueue<TickSample> samples_{1 << 12};  // overflow is counted, not needed here
+  LoopLog log_;
+  LockstepGate gate_;
+  LoopRunner runner_;
+  std::thread thread_;
+};
+
+TEST(LockstepLoop, GrantingNPermitsRunsExactlyNTicksThenWaits) {
+  Loop loop("lockstep", 0);
+  loop.start();
+  ASSERT_TRUE(eventually([&] { return loop.gate().waiting(); }));
+  EXPECT_EQ(loop.ticks(), 0);
+  loop.gate().grant(5);
+  ASSERT_TRUE(eventually([&] { return loop.ticks() == 5 && loop.gate().waiting(); }));
+  // Waiting, not running on: the count stays at 5 however long we look.
+  std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(loop.ticks(), 5);
+  EXPECT_TRUE(loop.gate().waiting());
+  loop.gate().grant(3);
+  ASSERT_TRUE(eventually([&] { return loop.ticks() == 8 && loop.gate().waiting(); }));
+  loop.stop();
+  ASSERT_TRUE(loop.join());
+  EXPECT_EQ(loop.sim().tick(), 8);
+  EXPECT_EQ(loop.gate().granted(), 8);
+}
+
+TEST(LockstepLoop, StopWakesALoopWaitingForAPermit) {
+  Loop loop("lockstep", 0);
+  loop.start();
+  ASSERT_TRUE(eventually([&] { return loop.gate().waiting(); }));
+  loop.stop();
+  ASSERT_TRUE(loop.join()) << "the loop kept waiting after stop";
+  EXPECT_TRUE(loop.control().finished.load());
+  EXPECT_EQ(loop.sim().tick(), 0);
+  EXPECT_FALSE(loop.gate().waiting());
+}
+
+TEST(LockstepLoop, RunOfKTicksHashesLikeAFastRunAndDirectSteps) {
+  constexpr std::int64_t kTicks = 200;  // 2 s: all of kShortScenario's commands
+  Loop fast("fast", kTicks);
+  fast.run_here();  // unpaced fast mode, on this thread
+  ASSERT_EQ(fast.sim().tick(), kTicks);
+
+  Loop lockstep("lockstep", kTicks);
+  lockstep.start();
+  for (std::int64_t i = 1; i <= kTicks; ++i) {  // one permit at a time, as a controller would
+    lockstep.gate().grant(1);
+    ASSERT_TRUE(eventually([&] { return lockstep.ticks() == i; }));
+  }
+  ASSERT_TRUE(lockstep.join()) << "the loop did not end at max_ticks";
+  ASSERT_EQ(lockstep.sim().tick(), kTicks);
+
+  // A third way: the same Simulation stepped directly.
+  const DaemonConfig c = parse_daemon_config(with_random_current(default_config_text()),
+                                             "config.yaml", LAUV_SOURCE_DIR "/config");
+  const Scenario s = Scenario::parse(kShortScenario, "scenario.yaml", c.vehicles);
+  Simulation direct(c, s);
+  while (direct.tick() < kTicks)
+    direct.step();
+
+  EXPECT_EQ(lockstep.sim().state_hash().value(), fast.sim().state_hash().value());
+  EXPECT_EQ(fast.sim().state_hash().value(), direct.state_hash().value());
+  EXPECT_EQ(lockstep.sim().commands_applied(), 4);
+}
+
+}  // namespace
+}  // namespace lauv::daemon
