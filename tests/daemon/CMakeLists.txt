@@ -4,3 +4,21 @@ lauv_add_test(daemon_scenario_test SOURCES scenario_test.cpp LIBS lauv::daemon)
 lauv_add_test(daemon_simulation_test SOURCES simulation_test.cpp LIBS lauv::daemon)
 lauv_add_test(daemon_lockstep_test SOURCES lockstep_test.cpp LIBS lauv::daemon
   LABELS concurrency)
+
+# Integration tests: run the real lauvsimd binary (fork/exec, output captured
+# to files, every wait with a timeout). Those that drive its threads with
+# signals and the notify socket are labelled concurrency, so the TSan build
+# runs its daemon under TSan too.
+function(lauv_add_lauvsimd_test name)
+  lauv_add_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE LAUVSIMD_EXE="$<TARGET_FILE:lauvsimd>")
+  add_dependencies(${name} lauvsimd)
+endfunction()
+lauv_add_lauvsimd_test(lauvsimd_config_error_test SOURCES lauvsimd_config_error_test.cpp)
+lauv_add_lauvsimd_test(lauvsimd_determinism_test SOURCES lauvsimd_determinism_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+lauv_add_lauvsimd_test(lauvsimd_signal_test SOURCES lauvsimd_signal_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS concurrency)
+lauv_add_lauvsimd_test(lauvsimd_notify_test SOURCES lauvsimd_notify_test.cpp LABELS concurrency)
+lauv_add_lauvsimd_test(lauvsimd_realtime_refusal_test SOURCES lauvsimd_realtime_refusal_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
