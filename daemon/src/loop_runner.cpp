@@ -38,7 +38,9 @@ void LoopRunner::publish_truth() noexcept {
   for (int v = 0; v < sim_.vehicle_count(); ++v) {
     const TruthSample t = sim_.truth(v);
     while (!ch_.truth->try_push(t)) {
-      if (!backpressure_ || control_.stop.load(std::memory_order_acquire)) {
+      // A stop does not end the wait: the writer drains until the loop has
+      // finished, and the stop's promise is a trace complete to the last tick.
+      if (!backpressure_) {
         const auto n = control_.trace_dropped.fetch_add(1, std::memory_order_relaxed) + 1;
         if (n == 1 || n % 1000 == 0)
           ch_.log->push({LoopLogKind::kTraceDropped, sim_.tick(), n, 0});
