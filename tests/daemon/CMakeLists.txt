@@ -4,6 +4,8 @@ lauv_add_test(daemon_scenario_test SOURCES scenario_test.cpp LIBS lauv::daemon)
 lauv_add_test(daemon_simulation_test SOURCES simulation_test.cpp LIBS lauv::daemon)
 lauv_add_test(daemon_lockstep_test SOURCES lockstep_test.cpp LIBS lauv::daemon
   LABELS concurrency)
+lauv_add_test(daemon_loop_runner_test SOURCES loop_runner_test.cpp LIBS lauv::daemon
+  LABELS concurrency)
 
 # Integration tests: run the real lauvsimd binary (fork/exec, output captured
 # to files, every wait with a timeout). Those that drive its threads with
