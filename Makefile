@@ -23,7 +23,9 @@ build: build-release
 # real-time loop, degrading gracefully where SCHED_FIFO is not allowed) flying
 # the short scenario config/scenarios/dive.yaml, then printing its summary.
 RUN_DURATION ?= 35
-run: build-release
+run: deps
+	$(CMAKE) --preset release >/dev/null
+	$(CMAKE) --build --preset release --target lauvsimd
 	build/release/daemon/lauvsimd --config config/lauvsimd.yaml \
 	  --scenario config/scenarios/dive.yaml --duration $(RUN_DURATION)
 

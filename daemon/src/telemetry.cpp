@@ -40,6 +40,7 @@ nlohmann::json TelemetrySnapshot::to_json() const {
           {"overruns", overruns},
           {"ticks", ticks},
           {"sim_time_s", sim_time_s},
+          {"sim_clock_s", sim_clock_s},
           {"wall_time_s", wall_time_s},
           {"real_time_factor", real_time_factor},
           {"samples_dropped", samples_dropped}};
@@ -47,14 +48,15 @@ nlohmann::json TelemetrySnapshot::to_json() const {
 
 std::string TelemetrySnapshot::status_line() const {
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "t=%.2fs ticks=%lld rtf=%.2f wakeup_us[min %.0f mean %.0f p99 %.0f p99.9 %.0f "
-                "max %.0f] exec_us[min %.1f mean %.1f p99 %.1f p99.9 %.1f max %.1f] cpu=%.1f%% "
-                "misses=%lld overruns=%lld",
-                sim_time_s, static_cast<long long>(ticks), real_time_factor, wakeup.min,
-                wakeup.mean, wakeup.p99, wakeup.p999, wakeup.max, exec.min, exec.mean, exec.p99,
-                exec.p999, exec.max, cpu_load_pct, static_cast<long long>(deadline_misses),
-                static_cast<long long>(overruns));
+  std::snprintf(
+      buf, sizeof buf,
+      "t=%.2fs ticks=%lld over=%.2fs rtf=%.2f wakeup_us[min %.0f mean %.0f p99 %.0f p99.9 %.0f "
+      "max %.0f] exec_us[min %.1f mean %.1f p99 %.1f p99.9 %.1f max %.1f] cpu=%.1f%% "
+      "misses=%lld overruns=%lld",
+      sim_clock_s, static_cast<long long>(ticks), sim_time_s, real_time_factor, wakeup.min,
+      wakeup.mean, wakeup.p99, wakeup.p999, wakeup.max, exec.min, exec.mean, exec.p99, exec.p999,
+      exec.max, cpu_load_pct, static_cast<long long>(deadline_misses),
+      static_cast<long long>(overruns));
   return buf;
 }
 
@@ -114,6 +116,7 @@ TelemetrySnapshot Telemetry::take_interval(std::int64_t sim_time_ns, platform::M
   const double sim_s = static_cast<double>(sim_time_ns - interval_sim_ns_) * 1e-9;
   const double wall_s = platform::to_seconds(now - interval_wall_);
   TelemetrySnapshot t = snapshot(interval_wakeup_, interval_exec_, interval_, sim_s, wall_s);
+  t.sim_clock_s = static_cast<double>(sim_time_ns) * 1e-9;
   interval_wakeup_.reset();
   interval_exec_.reset();
   interval_ = Counters{};
@@ -124,8 +127,10 @@ TelemetrySnapshot Telemetry::take_interval(std::int64_t sim_time_ns, platform::M
 
 TelemetrySnapshot Telemetry::total(std::int64_t sim_time_ns, platform::MonotonicTime now) const {
   const double wall_s = started_ ? platform::to_seconds(now - start_wall_) : 0.0;
-  return snapshot(total_wakeup_, total_exec_, total_, static_cast<double>(sim_time_ns) * 1e-9,
-                  wall_s);
+  TelemetrySnapshot t =
+      snapshot(total_wakeup_, total_exec_, total_, static_cast<double>(sim_time_ns) * 1e-9, wall_s);
+  t.sim_clock_s = t.sim_time_s;
+  return t;
 }
 
 }  // namespace lauv::daemon

@@ -30,7 +30,8 @@ struct TelemetrySnapshot {
   std::int64_t deadline_misses = 0;
   std::int64_t overruns = 0;
   std::int64_t ticks = 0;
-  double sim_time_s = 0.0;
+  double sim_time_s = 0.0;   // sim time covered by this snapshot
+  double sim_clock_s = 0.0;  // sim time at the end of it
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;     // sim time / wall time
   std::int64_t samples_dropped = 0;  // telemetry queue overflow (measurements, not state)
