@@ -21,6 +21,7 @@ lauv_add_lauvsimd_test(lauvsimd_determinism_test SOURCES lauvsimd_determinism_te
   LIBS nlohmann_json::nlohmann_json)
 lauv_add_lauvsimd_test(lauvsimd_signal_test SOURCES lauvsimd_signal_test.cpp
   LIBS nlohmann_json::nlohmann_json LABELS concurrency)
-lauv_add_lauvsimd_test(lauvsimd_notify_test SOURCES lauvsimd_notify_test.cpp LABELS concurrency)
+lauv_add_lauvsimd_test(lauvsimd_notify_test SOURCES lauvsimd_notify_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS concurrency)
 lauv_add_lauvsimd_test(lauvsimd_realtime_refusal_test SOURCES lauvsimd_realtime_refusal_test.cpp
   LIBS nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -93,10 +94,16 @@ TEST_F(LauvsimdNotify, WatchdogStopsWhileTheLoopIsHeldAndResumesOnRelease) {
   ASSERT_TRUE(receive_watchdogs(2)) << p->err();
 
   p->signal(SIGUSR2);
-  ASSERT_TRUE(p->wait_for_log("loop held at tick")) << p->err();
-  // The supervisor says so once it has declined to feed the watchdog: every
-  // WATCHDOG=1 it sent before is already queued on the socket. Drop those.
-  ASSERT_TRUE(p->wait_for_log("not feeding the watchdog")) << p->err();
+  ASSERT_TRUE(p->wait_for_log("loop held at tick ")) << p->err();
+  const std::string err = p->err();
+  const std::string tick =
+      std::to_string(std::atoll(err.c_str() + err.find("loop held at tick ") + 18));
+  // The supervisor says when it first declines to feed the watchdog at that
+  // tick; every WATCHDOG=1 it sent before is then already queued on the
+  // socket. Drop those. (Matching the tick ignores a report of a loop that
+  // was merely slow before the hold.)
+  ASSERT_TRUE(p->wait_for_log("loop stalled at tick " + tick + ": not feeding the watchdog"))
+      << p->err();
   while (systemd_.receive(0ms)) {
   }
   // More than 3 ping intervals (and until STATUS= has shown the supervisor
@@ -123,11 +130,13 @@ TEST_F(LauvsimdNotify, WatchdogStopsWhileTheLoopIsHeldAndResumesOnRelease) {
 
 TEST_F(LauvsimdNotify, LockstepLoopWaitingForPermitsStillFeedsTheWatchdog) {
   // No controller grants permits yet, so the loop waits at tick 0 by design.
-  auto p = start({"--mode", "lockstep"});
+  auto p = start({"--mode", "lockstep", "--json-summary", (dir_ / "summary.json").string()});
   ASSERT_TRUE(systemd_.receive_until("READY=1", kGenerousTimeout, [](const Notification&) {}));
   EXPECT_TRUE(receive_watchdogs(4)) << p->err();
-  EXPECT_EQ(p->err().find("loop stalled"), std::string::npos) << p->err();
   stop_and_expect_exit_0(*p);
+  const auto summary = nlohmann::json::parse(read_text(dir_ / "summary.json"), nullptr, false);
+  ASSERT_FALSE(summary.is_discarded());
+  EXPECT_EQ(summary.at("ticks").get<long long>(), 0) << "the loop was not waiting for permits";
 }
 
 TEST_F(LauvsimdNotify, MalformedWatchdogUsecIsAConfigurationError) {
