@@ -11,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "lauv/model/ode_coupling.hpp"
 #include "lauv/model/yaml_reader.hpp"
 
 namespace lauv::model {
@@ -102,6 +103,15 @@ std::optional<Problem> mass_matrix_problem(const VehicleParams& p) {
     return Problem{"mass.r_g",
                    "makes the mass matrix M = M_RB + M_A not positive definite: the coupling "
                    "m·S(r_g) is too large for the rotational entries (I_x, I_y, I_z)"};
+  }
+  // ODE integrates the rigid body alone (spec §7): its inertia about the CG,
+  // I_CB + m·S(r_g)², must be positive definite too. The added mass makes M
+  // more forgiving than that, so M passing is not enough.
+  if (Eigen::LLT<Matrix3>(rigid_body_at_cg(p).inertia_cg).info() != Eigen::Success) {
+    return Problem{"mass.r_g",
+                   "makes the rigid body's inertia about the CG (I_CB + m·S(r_g)², what ODE "
+                   "integrates) not positive definite: the CG is too far from the CB for I_x, "
+                   "I_y, I_z"};
   }
   return std::nullopt;
 }

@@ -7,6 +7,7 @@
 
 #include "lauv/model/random_stream.hpp"
 #include "lauv/model/rk4_integrator.hpp"
+#include "lauv/model/vehicle_file.hpp"
 
 namespace lauv::model {
 namespace {
@@ -106,6 +107,7 @@ VehicleId World::add_vehicle(const std::string& name, const VehicleParams& param
       !initial.nu.allFinite() || initial.attitude.norm() < 1e-9) {
     throw std::invalid_argument("world: initial state of '" + name + "' is not finite");
   }
+  validate_vehicle_params(params, "vehicle '" + name + "'");  // throws VehicleFileError
   auto v = std::make_unique<Vehicle>(name, params, initial);
   v->state.attitude.normalize();
   if (ode_) {

@@ -305,6 +305,13 @@ TEST_F(VehicleFileTest, MassMatrixNotPositiveDefinite) {
   expect_error(error_of(text), line_of(text, "r_g:"), "mass.r_g", "not positive definite");
 }
 
+TEST_F(VehicleFileTest, RigidBodyInertiaAboutCgNotPositiveDefinite) {
+  // z_G = 0.05 passes the M check (z_G < 0.0648, above) but the roll inertia
+  // about the CG that ODE integrates is I_x − m z_G² = 0.04 − 18·0.0025 < 0.
+  const std::string text = replace_once(good_, "r_g: [0.0, 0.0, 0.01]", "r_g: [0.0, 0.0, 0.05]");
+  expect_error(error_of(text), line_of(text, "r_g:"), "mass.r_g", "about the CG");
+}
+
 TEST_F(VehicleFileTest, InconsistentFinMoment) {
   // M_uuds must be −x_fin·Z_uuds = −(−0.4)(−9.6) = −3.84.
   std::string text = replace_once(good_, "M_uuds: -3.84", "M_uuds: -3.0");
