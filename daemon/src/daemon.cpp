@@ -68,15 +68,18 @@ void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns) {
       spdlog::error("trace queue full at tick {}: {} ground-truth sample(s) dropped so far", e.a,
                     e.b);
       break;
-    case LoopLogKind::kCommandsApplied:
-      spdlog::debug("tick {}: {} command(s) applied so far", e.a, e.b);
-      break;
     case LoopLogKind::kStalled:
       spdlog::warn("loop held at tick {} (SIGUSR2 fault injection): the watchdog will not be fed",
                    e.a);
       break;
     case LoopLogKind::kResumed:
       spdlog::warn("loop released at tick {}", e.a);
+      break;
+    case LoopLogKind::kNonFiniteState:
+      spdlog::critical(
+          "tick {} (t={:.2f}s) produced a non-finite vehicle state; stopped before running on "
+          "NaN (check the initial state, the current and the vehicle file)",
+          e.a, t);
       break;
   }
 }
@@ -429,7 +432,10 @@ int run_daemon(const DaemonOptions& options) {
     }
   }
   spdlog::info("state-hash: {}", sim->state_hash().hex());
-  return pump.failed() ? kExitFailure : kExitOk;
+  if (loop_log.dropped() > 0) {
+    spdlog::warn("{} loop log event(s) dropped (log queue full)", loop_log.dropped());
+  }
+  return pump.failed() || control.failed.load() ? kExitFailure : kExitOk;
 }
 
 }  // namespace lauv::daemon

@@ -63,11 +63,14 @@ model::EnvironmentParams parse_environment(const YamlSection& s) {
   model::EnvironmentParams e;
   if (s.has("current")) {
     const YamlSection c = s.section("current", {}, {"mean_ned", "sigma", "time_constant"});
-    if (c.has("mean_ned"))
+    if (c.has("mean_ned")) {
       e.current.mean_ned = c.vector3("mean_ned");
+      if (e.current.mean_ned.norm() > 10)
+        c.fail("mean_ned", "must be under 10 m/s");
+    }
     e.current.sigma = c.number_or("sigma", 0.0);
-    if (e.current.sigma < 0)
-      c.fail("sigma", "must be >= 0 m/s");
+    if (e.current.sigma < 0 || e.current.sigma > 5)
+      c.fail("sigma", "must be 0..5 m/s");
     e.current.time_constant = c.number_or("time_constant", 300.0);
     if (!(e.current.time_constant > 0))
       c.fail("time_constant", "must be > 0 s");
@@ -112,14 +115,19 @@ VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& b
   model::Vector6 eta = model::Vector6::Zero(), nu = model::Vector6::Zero();
   if (s.has("initial")) {
     const YamlSection i = s.section("initial", {}, {"position", "attitude_deg", "velocity", "rpm"});
-    if (i.has("position"))
+    if (i.has("position")) {
       eta.head<3>() = i.vector3("position");
+      if (eta.head<3>().cwiseAbs().maxCoeff() > 1e6)
+        i.fail("position", "must be within ±1e6 m");
+    }
     if (i.has("attitude_deg"))
       eta.tail<3>() = i.vector3("attitude_deg") * kDegToRad;
     if (i.has("velocity")) {
       const std::vector<double> vel = i.numbers("velocity", 6);
       for (int k = 0; k < 6; ++k)
         nu(k) = vel[static_cast<std::size_t>(k)];
+      if (nu.head<3>().cwiseAbs().maxCoeff() > 20 || nu.tail<3>().cwiseAbs().maxCoeff() > 20)
+        i.fail("velocity", "must be within ±20 m/s and ±20 rad/s");
     }
     v.initial_rpm = i.number_or("rpm", 0.0);
     if (std::abs(v.initial_rpm) > v.params.thruster.max_rpm) {
@@ -167,8 +175,8 @@ DaemonConfig parse_daemon_config(const std::string& yaml, const std::string& sou
   if (c.speed < 0)
     top.fail("speed", "must be >= 0 (0: as fast as possible)");
   c.duration = top.number_or("duration", 0.0);
-  if (c.duration < 0)
-    top.fail("duration", "must be >= 0 s (0: until stopped)");
+  if (c.duration < 0 || c.duration > 1e9)
+    top.fail("duration", "must be 0..1e9 s (0: until stopped)");
   const std::int64_t seed = top.integer_or("seed", 1);
   if (seed < 0)
     top.fail("seed", "must be >= 0");

@@ -116,6 +116,11 @@ void LoopRunner::run() noexcept {
         break;
     }
     run_tick(pacing);
+    if (sim_.failed()) {
+      ch_.log->push({LoopLogKind::kNonFiniteState, sim_.tick(), 0, 0});
+      control_.failed.store(true, std::memory_order_release);
+      break;
+    }
     if (sim_.tick() == kWarmupTicks)
       warm = platform::read_thread_rusage();
   }

@@ -43,6 +43,11 @@ void Simulation::step(std::span<const ActuatorCommandEvent> external) {
   for (const ActuatorCommandEvent& e : external)
     apply(e);
   world_.step();
+  if (world_.failed()) {  // the world refused to advance on a non-finite state
+    if (failed_tick_ < 0)
+      failed_tick_ = world_.tick() + 1;
+    return;
+  }
   hash_state();
 }
 
@@ -50,6 +55,10 @@ void Simulation::hash_state() {
   hash_.add(static_cast<std::uint64_t>(world_.tick()));
   for (model::VehicleId id = 0; id < world_.vehicle_count(); ++id) {
     const model::VehicleState& s = world_.state(id);
+    if (failed_tick_ < 0 &&
+        !(s.position.allFinite() && s.attitude.coeffs().allFinite() && s.nu.allFinite())) {
+      failed_tick_ = world_.tick();
+    }
     for (int i = 0; i < 3; ++i)
       hash_.add(s.position(i));
     for (int i = 0; i < 4; ++i)

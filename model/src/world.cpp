@@ -214,23 +214,43 @@ void World::collide() {
 }
 
 void World::step() {
+  if (failed())
+    return;
   const double dt = config_.step;
   const Vector3 current = environment_.current_ned();
   // Actuators first: the forces of this step see the actuator state at its end
   // (design.md step order).
   for (auto& v : vehicles_)
     v->actuators.step(dt);
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    Vehicle& v = *vehicles_[i];
+    v.nu_dot = v.model.acceleration(v.state, v.actuators.actuation(), current);
+    if (!v.nu_dot.allFinite()) {
+      failed_vehicle_ = static_cast<VehicleId>(i);
+      return;
+    }
+  }
 
   if (config_.integrator == Integrator::kRk4) {
-    for (auto& v : vehicles_) {
-      const ActuationInput in = v->actuators.actuation();
-      v->nu_dot = v->model.acceleration(v->state, in, current);
-      v->state = rk4_step(v->model, v->state, in, current, dt);
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      Vehicle& v = *vehicles_[i];
+      const VehicleState next = rk4_step(v.model, v.state, v.actuators.actuation(), current, dt);
+      if (!next.nu.allFinite() || !next.position.allFinite() ||
+          !next.attitude.coeffs().allFinite()) {
+        failed_vehicle_ = static_cast<VehicleId>(i);
+        return;
+      }
+      v.state = next;
     }
   } else {
-    for (auto& v : vehicles_) {
-      v->nu_dot = v->model.acceleration(v->state, v->actuators.actuation(), current);
-      const Wrench w = wrench_for_acceleration(v->rigid_body, v->state, v->nu_dot);
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const Wrench w = wrench_for_acceleration(vehicles_[i]->rigid_body, vehicles_[i]->state,
+                                               vehicles_[i]->nu_dot);
+      if (!w.force_world.allFinite() || !w.torque_world.allFinite()) {
+        failed_vehicle_ = static_cast<VehicleId>(i);
+        return;
+      }
+      const auto& v = vehicles_[i];
       dBodySetForce(v->body, w.force_world.x(), w.force_world.y(), w.force_world.z());
       dBodySetTorque(v->body, w.torque_world.x(), w.torque_world.y(), w.torque_world.z());
     }

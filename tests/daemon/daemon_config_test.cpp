@@ -106,7 +106,14 @@ TEST_F(DaemonConfigFile, ZeroPeriodIsOutOfRange) {
 
 TEST_F(DaemonConfigFile, NegativeDurationIsOutOfRange) {
   const std::string text = set_key(default_config_text(), "duration:", "-1");
-  expect_error(text, {"", line_of(text, "duration: -1"), "duration", ">= 0"});
+  expect_error(text, {"", line_of(text, "duration: -1"), "duration", "0..1e9"});
+}
+TEST_F(DaemonConfigFile, InitialSpeedBeyondAnyAuvIsOutOfRange) {
+  // 1e200 m/s is finite but its u|u| damping overflows: refused before it reaches the state.
+  const std::string text =
+      set_key(default_config_text(), "      velocity:", "[1e200, 0.0, 0.0, 0.0, 0.0, 0.0]");
+  expect_error(text,
+               {"", line_of(text, "velocity: [1e200"), "vehicles[0].initial.velocity", "±20 m/s"});
 }
 
 TEST_F(DaemonConfigFile, UnknownModeListsTheModes) {

@@ -171,5 +171,25 @@ TEST(StateHash, IsFnv1aOverTheLittleEndianBytes) {
   EXPECT_EQ(h.hex(), "28aeafa11d6cfae8");
 }
 
+TEST_F(SimulationStep, NonFiniteStateIsDetectedAtTheTickThatProducedIt) {
+  // The configuration refuses such speeds; build one in memory that the
+  // physics cannot carry (u|u| overflows to infinity in the first tick).
+  config_.vehicles[0].initial.nu(0) = 1e200;
+  const Scenario none;
+  Simulation sim(config_, none);
+  EXPECT_FALSE(sim.failed());
+  sim.step();
+  EXPECT_TRUE(sim.failed());
+  EXPECT_EQ(sim.failed_tick(), 1);
+}
+
+TEST_F(SimulationStep, AnOrdinaryRunNeverFails) {
+  const Scenario none;
+  Simulation sim(config_, none);
+  step_to(sim, 1000);
+  EXPECT_FALSE(sim.failed());
+  EXPECT_EQ(sim.failed_tick(), -1);
+}
+
 }  // namespace
 }  // namespace lauv::daemon

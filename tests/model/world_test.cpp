@@ -250,5 +250,26 @@ TEST(World, RejectsUnusableConfigurations) {
   EXPECT_THROW((void)w.state(3), std::out_of_range);
 }
 
+TEST(World, NonFiniteDynamicsStopTheWorldInsteadOfReachingTheState) {
+  for (Integrator integrator : {Integrator::kOde, Integrator::kRk4}) {
+    WorldConfig cfg;
+    cfg.integrator = integrator;
+    World w(cfg);
+    VehicleState absurd;
+    absurd.nu(0) = 1e200;  // finite, but u|u| overflows
+    w.add_vehicle("ok", lauv_params(), manoeuvring_state());
+    const VehicleId bad = w.add_vehicle("absurd", lauv_params(), absurd);
+    w.step();
+    EXPECT_TRUE(w.failed());
+    EXPECT_EQ(w.failed_vehicle(), bad);
+    EXPECT_EQ(w.tick(), 0);
+    for (VehicleId id = 0; id < 2; ++id)
+      EXPECT_TRUE(w.state(id).nu.allFinite() || id == bad);
+    EXPECT_EQ(w.state(0).nu, manoeuvring_state().nu);  // nothing advanced
+    w.step();
+    EXPECT_EQ(w.tick(), 0);
+  }
+}
+
 }  // namespace
 }  // namespace lauv::model

@@ -11,11 +11,11 @@
 namespace lauv::daemon {
 
 enum class LoopLogKind : std::uint8_t {
-  kOverrun,          // a = tick, b = deadlines missed, c = latency ns
-  kTraceDropped,     // a = tick, b = trace samples dropped so far (realtime mode)
-  kCommandsApplied,  // a = tick, b = commands applied so far
-  kStalled,          // a = tick: fault injection held the loop
-  kResumed,          // a = tick
+  kOverrun,         // a = tick, b = deadlines missed, c = latency ns
+  kTraceDropped,    // a = tick, b = trace samples dropped so far (realtime mode)
+  kStalled,         // a = tick: fault injection held the loop
+  kResumed,         // a = tick
+  kNonFiniteState,  // a = tick: the physics produced NaN/inf; the loop stopped
 };
 
 struct LoopLogEvent {

@@ -26,6 +26,7 @@ struct LoopControl {
   std::atomic<bool> stall{false};    // fault injection: hold the loop (watchdog tests)
   std::atomic<bool> running{false};  // the first tick is about to run
   std::atomic<bool> finished{false};
+  std::atomic<bool> failed{false};     // the state became non-finite: stopped, exit 1
   std::atomic<std::int64_t> ticks{0};  // heartbeat: ticks completed
   std::atomic<std::int64_t> trace_dropped{0};
   std::atomic<std::int64_t> samples_dropped{0};

@@ -48,6 +48,10 @@ class Simulation {
   const model::World& world() const { return world_; }
   int vehicle_count() const { return world_.vehicle_count(); }
   const StateHash& state_hash() const { return hash_; }
+  /// True once a tick produced a non-finite state (then `failed_tick()` says
+  /// which); the loop stops there rather than run on NaN.
+  bool failed() const { return failed_tick_ >= 0; }
+  std::int64_t failed_tick() const { return failed_tick_; }
   /// Commands applied so far (scenario and external).
   std::int64_t commands_applied() const { return commands_applied_; }
 
@@ -63,6 +67,7 @@ class Simulation {
   ScenarioPlayer scenario_;
   StateHash hash_;
   std::int64_t commands_applied_ = 0;
+  std::int64_t failed_tick_ = -1;
 };
 
 }  // namespace lauv::daemon

@@ -58,8 +58,13 @@ class World {
   /// Sets the actuator state directly (e.g. a vehicle already at cruise rpm).
   void set_actuator_state(VehicleId id, const ActuatorState& state);
 
-  /// Advances every vehicle by one step. No allocation in steady state.
+  /// Advances every vehicle by one step. If a vehicle's dynamics are not
+  /// finite (a state the model cannot carry, e.g. an absurd initial speed),
+  /// nothing is advanced, failed() becomes true and every later step() does
+  /// nothing: a NaN never reaches the state (nor ODE, which aborts on one).
   void step();
+  bool failed() const { return failed_vehicle_ >= 0; }
+  VehicleId failed_vehicle() const { return failed_vehicle_; }
 
   std::int64_t tick() const { return tick_; }
   double time() const { return static_cast<double>(tick_) * config_.step; }
@@ -91,6 +96,7 @@ class World {
   std::vector<std::unique_ptr<Vehicle>> vehicles_;
   std::int64_t tick_ = 0;
   int last_contacts_ = 0;
+  VehicleId failed_vehicle_ = -1;
 };
 
 }  // namespace lauv::model
