@@ -92,9 +92,14 @@ Status unlock_all_memory() {
 
 Status reserve_heap(std::size_t bytes) {
   // glibc returns 1 on success; another allocator (or a sanitizer) may not honour it.
-  if (mallopt(M_TRIM_THRESHOLD, -1) != 1 || mallopt(M_MMAP_MAX, 0) != 1) {
+  // M_ARENA_MAX 1: every thread allocates from the main arena, the one made
+  // resident here; otherwise glibc gives each new thread (the loop) an arena of
+  // its own whose first pages fault.
+  if (mallopt(M_TRIM_THRESHOLD, -1) != 1 || mallopt(M_MMAP_MAX, 0) != 1 ||
+      mallopt(M_ARENA_MAX, 1) != 1) {
     return Error{ErrorCode::kSystemError, 0,
-                 "cannot keep a heap reserve: mallopt(M_TRIM_THRESHOLD / M_MMAP_MAX) was refused, "
+                 "cannot keep a heap reserve: mallopt(M_TRIM_THRESHOLD / M_MMAP_MAX / "
+                 "M_ARENA_MAX) was refused, "
                  "so the allocator in use is not glibc's malloc (a sanitizer or a replacement "
                  "allocator?)"};
   }

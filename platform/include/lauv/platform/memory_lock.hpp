@@ -28,10 +28,10 @@ Status unlock_all_memory();
 
 /// Makes `bytes` of heap resident and keeps them in the process: stops glibc
 /// from returning freed memory to the kernel (M_TRIM_THRESHOLD) and from
-/// serving large blocks by mmap (M_MMAP_MAX 0), then mallocs, touches every
-/// page and frees. Later allocations from the calling thread's arena reuse
-/// those pages without faulting, so call it from the main thread before the
-/// other threads start. Fails if the allocator is not glibc's or the memory is
+/// serving large blocks by mmap (M_MMAP_MAX 0) and from giving threads arenas
+/// of their own (M_ARENA_MAX 1), then mallocs, touches every page and frees.
+/// Later allocations of every thread reuse those pages without faulting; call
+/// it from the main thread before the other threads start. Fails if the allocator is not glibc's or the memory is
 /// not available.
 Status reserve_heap(std::size_t bytes);
 
