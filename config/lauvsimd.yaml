@@ -31,7 +31,8 @@ environment:
     mean_ned: [0.0, 0.0, 0.0]  # constant current, NED, m/s
     sigma: 0.0                 # Gauss-Markov variation per axis, m/s (0: constant)
     time_constant: 300.0       # s
-  seabed_depth: 40.0           # m below the surface (.inf: none)
+  seabed_depth: 40.0           # m below the surface (.inf: none); a solid bottom only with
+                               # world.seabed_collision: true (the DVL and altimeter drivers will range to it)
 
 vehicles:
   - name: lauv-1                     # letters, digits, - and _: it names the DDS topics

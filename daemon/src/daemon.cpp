@@ -126,6 +126,12 @@ class OutputPump {
         trace_->write(s);
         any = true;
       }
+      if (trace_->failed_rows() > 0 && !write_error_reported_) {
+        spdlog::error("cannot write the trace: {} row(s) lost so far (disk full?)",
+                      trace_->failed_rows());
+        write_error_reported_ = true;
+        failed_ = true;
+      }
     }
     return any;
   }
@@ -136,6 +142,7 @@ class OutputPump {
   const LoopControl& control_;
   std::int64_t period_ns_;
   bool failed_ = false;
+  bool write_error_reported_ = false;
 };
 
 void print_summary(std::FILE* out, const DaemonConfig& c, const Simulation& sim,
@@ -171,8 +178,10 @@ void print_summary(std::FILE* out, const DaemonConfig& c, const Simulation& sim,
                static_cast<long long>(r.voluntary_switches),
                static_cast<long long>(r.involuntary_switches));
   if (trace) {
-    std::fprintf(out, "  trace: %lld rows, %lld dropped\n", static_cast<long long>(trace->rows()),
-                 static_cast<long long>(control.trace_dropped.load()));
+    std::fprintf(out, "  trace: %lld rows, %lld dropped, %lld lost to write errors\n",
+                 static_cast<long long>(trace->rows()),
+                 static_cast<long long>(control.trace_dropped.load()),
+                 static_cast<long long>(trace->failed_rows()));
   }
   for (int v = 0; v < sim.vehicle_count(); ++v) {
     const TruthSample s = sim.truth(v);
@@ -348,6 +357,11 @@ int run_daemon(const DaemonOptions& options) {
     spdlog::info("mode {}: the loop runs SCHED_OTHER; real-time scheduling is for mode realtime",
                  to_string(config.mode));
   }
+  if (config.mode == RunMode::kLockstep) {
+    spdlog::warn(
+        "mode lockstep: the loop runs one tick per permit and nothing in this build grants "
+        "permits yet (the DDS lock-step protocol comes with the drivers); it will wait at tick 0");
+  }
 
   while (!control.running.load(std::memory_order_acquire)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -426,6 +440,7 @@ int run_daemon(const DaemonOptions& options) {
   if (!options.json_summary.empty()) {
     std::ofstream f(options.json_summary);
     f << summary_json(config, *sim, total, control, rt, trace.get()).dump(2) << "\n";
+    f.close();  // errors of the final flush show only here
     if (!f) {
       spdlog::error("cannot write the JSON summary '{}'", options.json_summary.string());
       return kExitFailure;

@@ -39,7 +39,10 @@ void TraceWriter::write(const TruthSample& s) {
   std::fprintf(file_, ",%.17g", s.rpm);
   for (double v : s.fins)
     std::fprintf(file_, ",%.17g", v);
-  std::fprintf(file_, ",%.17g\n", s.thruster_command);
+  if (std::fprintf(file_, ",%.17g\n", s.thruster_command) < 0 || std::ferror(file_)) {
+    ++failed_rows_;  // e.g. a full disk: counted and reported, never hidden
+    return;
+  }
   ++rows_;
 }
 

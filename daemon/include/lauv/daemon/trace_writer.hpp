@@ -23,13 +23,15 @@ class TraceWriter {
   void write(const TruthSample& s);
   /// Flushes to the kernel; throws std::runtime_error on a write error.
   void flush();
-  std::int64_t rows() const { return rows_; }
+  std::int64_t rows() const { return rows_; }  // rows written without an error
+  std::int64_t failed_rows() const { return failed_rows_; }
 
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
   std::vector<std::string> names_;
   std::int64_t rows_ = 0;
+  std::int64_t failed_rows_ = 0;
 };
 
 }  // namespace lauv::daemon
