@@ -96,7 +96,7 @@ TEST_F(LauvsimdConfigError, NegativeDuration) {
   const auto config = dir_.write("config.yaml", text);
   const RunResult r = run_lauvsimd(dir_.path(), {"--config", config.string(), "--mode", "fast"});
   EXPECT_TRUE(r.status.exited && r.status.code == 78) << r.status.describe() << "\n" << r.err;
-  const std::string message = at(text, "duration: -5") + "duration: must be >= 0";
+  const std::string message = at(text, "duration: -5") + "duration: must be 0..1e9 s";
   EXPECT_NE(r.err.find(message), std::string::npos) << message << "\n" << r.err;
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -94,10 +95,10 @@ TEST_F(LauvsimdNotify, WatchdogStopsWhileTheLoopIsHeldAndResumesOnRelease) {
   ASSERT_TRUE(receive_watchdogs(2)) << p->err();
 
   p->signal(SIGUSR2);
-  ASSERT_TRUE(p->wait_for_log("loop held at tick ")) << p->err();
+  const std::string held = "loop held at tick ";
+  ASSERT_TRUE(p->wait_for_log(held)) << p->err();
   const std::string err = p->err();
-  const std::string tick =
-      std::to_string(std::atoll(err.c_str() + err.find("loop held at tick ") + 18));
+  const std::string tick = std::to_string(std::atoll(err.c_str() + err.find(held) + held.size()));
   // The supervisor says when it first declines to feed the watchdog at that
   // tick; every WATCHDOG=1 it sent before is then already queued on the
   // socket. Drop those. (Matching the tick ignores a report of a loop that
