@@ -11,11 +11,6 @@ namespace lauv::model {
 namespace {
 
 /// S(a), with S(a) b = a × b.
-Matrix3 skew(const Vector3& a) {
-  Matrix3 s;
-  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return s;
-}
 
 /// x|x|: the quadratic-drag form that keeps the sign of x.
 double signed_square(double x) {
@@ -28,21 +23,24 @@ Matrix3 rotation_body_to_ned(const Quaternion& attitude) {
 
 }  // namespace
 
-HydrodynamicModel::HydrodynamicModel(const VehicleParams& params) : params_(params) {
-  const MassProperties& mp = params_.mass;
-  const AddedMass& am = params_.added_mass;
+Matrix6 mass_matrix(const VehicleParams& params) {
+  const MassProperties& mp = params.mass;
+  const AddedMass& am = params.added_mass;
   const Matrix3 s_rg = skew(mp.r_g);
-
   // M_RB about the CB (spec §2.1) plus M_A = −diag(X_u̇, Y_v̇, Z_ẇ, K_ṗ, M_q̇, N_ṙ).
-  mass_.setZero();
-  mass_.topLeftCorner<3, 3>() = mp.mass * Matrix3::Identity();
-  mass_.topRightCorner<3, 3>() = -mp.mass * s_rg;
-  mass_.bottomLeftCorner<3, 3>() = mp.mass * s_rg;
-  mass_.bottomRightCorner<3, 3>() = Vector3(mp.I_x, mp.I_y, mp.I_z).asDiagonal();
+  Matrix6 m = Matrix6::Zero();
+  m.topLeftCorner<3, 3>() = mp.mass * Matrix3::Identity();
+  m.topRightCorner<3, 3>() = -mp.mass * s_rg;
+  m.bottomLeftCorner<3, 3>() = mp.mass * s_rg;
+  m.bottomRightCorner<3, 3>() = Vector3(mp.I_x, mp.I_y, mp.I_z).asDiagonal();
   Vector6 added;
   added << am.X_udot, am.Y_vdot, am.Z_wdot, am.K_pdot, am.M_qdot, am.N_rdot;
-  mass_.diagonal() -= added;
+  m.diagonal() -= added;
+  return m;
+}
 
+HydrodynamicModel::HydrodynamicModel(const VehicleParams& params)
+    : params_(params), mass_(lauv::model::mass_matrix(params)) {
   // LDLT would also factor an indefinite M; refuse it here so that acceleration()
   // can never divide by a zero or negative pivot (validate_vehicle_params says why).
   const Eigen::LLT<Matrix6> llt(mass_);

@@ -1,15 +1,6 @@
 #include "lauv/model/ode_coupling.hpp"
 
 namespace lauv::model {
-namespace {
-
-Matrix3 skew(const Vector3& a) {
-  Matrix3 s;
-  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return s;
-}
-
-}  // namespace
 
 RigidBodyAtCg rigid_body_at_cg(const VehicleParams& params) {
   RigidBodyAtCg b;

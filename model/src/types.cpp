@@ -5,6 +5,12 @@
 
 namespace lauv::model {
 
+Matrix3 skew(const Vector3& a) {
+  Matrix3 s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
 Vector3 euler_from_quaternion(const Quaternion& q_in) {
   const Quaternion q = q_in.normalized();
   const Matrix3 R = q.toRotationMatrix();

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "lauv/model/hydrodynamics.hpp"
 #include "lauv/model/ode_coupling.hpp"
 #include "lauv/model/yaml_reader.hpp"
 
@@ -90,15 +91,7 @@ std::optional<Problem> mass_matrix_problem(const VehicleParams& p) {
                          " <= 0 (added-mass coefficients are negative in SNAME notation)"};
     }
   }
-  Matrix6 m = Matrix6::Zero();
-  Matrix3 s_rg;
-  s_rg << 0.0, -mp.r_g.z(), mp.r_g.y(), mp.r_g.z(), 0.0, -mp.r_g.x(), -mp.r_g.y(), mp.r_g.x(), 0.0;
-  m.topLeftCorner<3, 3>() = mp.mass * Matrix3::Identity();
-  m.topRightCorner<3, 3>() = -mp.mass * s_rg;
-  m.bottomLeftCorner<3, 3>() = mp.mass * s_rg;
-  for (int i = 0; i < 6; ++i) {
-    m(i, i) = diag[i].rigid - diag[i].added;
-  }
+  const Matrix6 m = mass_matrix(p);
   if (Eigen::LLT<Matrix6>(m).info() != Eigen::Success) {
     return Problem{"mass.r_g",
                    "makes the mass matrix M = M_RB + M_A not positive definite: the coupling "

@@ -340,7 +340,8 @@ std::vector<double> YamlSection::numbers(const char* key, std::size_t size) cons
 
 std::vector<double> YamlSection::number_list(const char* key) const {
   const Entry& e = get(key);
-  if (!e.value.IsSequence()) fail(key, "expected a sequence of numbers, got " + describe(e.value));
+  if (!e.value.IsSequence())
+    fail(key, "expected a sequence of numbers, got " + describe(e.value));
   return numbers(key, e.value.size());
 }
 

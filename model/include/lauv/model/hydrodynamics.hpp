@@ -24,6 +24,9 @@ struct ForceBreakdown {
   Vector6 net() const { return actuation + damping - coriolis - restoring; }
 };
 
+/// M = M_RB + M_A of a parameter set (spec §2.1), not checked.
+Matrix6 mass_matrix(const VehicleParams& params);
+
 class HydrodynamicModel {
  public:
   /// Takes a copy of the parameters; they must be valid (vehicle_file.hpp validates).

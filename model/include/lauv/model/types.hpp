@@ -32,6 +32,9 @@ struct ActuationInput {
   FinAngles fin_angle{};          // actual fin deflections, rad
 };
 
+/// The skew-symmetric matrix S(a) with S(a) b = a × b (Fossen's S).
+Matrix3 skew(const Vector3& a);
+
 /// ZYX Euler angles [phi theta psi] (rad) of an attitude quaternion.
 Vector3 euler_from_quaternion(const Quaternion& q);
 /// Attitude quaternion of ZYX Euler angles (rad).
