@@ -13,8 +13,13 @@ lauv_add_script_test(systemd.unit_verify_and_security check_unit.sh
   ${unit} $<TARGET_FILE:lauvsimd> ${config})
 lauv_add_script_test(systemd.sysusers_creates_the_unit_user check_sysusers.sh
   ${PROJECT_SOURCE_DIR}/systemd/lauvsim.sysusers ${unit})
-lauv_add_script_test(systemd.syscalls_within_the_filter check_syscalls.sh
-  ${unit} $<TARGET_FILE:lauvsimd> ${config})
+# The filter is about the production binary: a sanitizer runtime makes system
+# calls of its own, and LeakSanitizer aborts under ptrace (strace), so this
+# runs in the release build only.
+if(NOT LAUV_SANITIZER)
+  lauv_add_script_test(systemd.syscalls_within_the_filter check_syscalls.sh
+    ${unit} $<TARGET_FILE:lauvsimd> ${config})
+endif()
 lauv_add_script_test(systemd.realtime_without_capabilities check_unprivileged_realtime.sh
   $<TARGET_FILE:lauvsimd> ${PROJECT_SOURCE_DIR}/config)
 lauv_add_script_test(systemd.install_layout check_install.sh
