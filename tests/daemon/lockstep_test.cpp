@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "config_text.hpp"
+#include "eventually.hpp"
 #include "lauv/daemon/lockstep_gate.hpp"
 #include "lauv/daemon/loop_runner.hpp"
 #include "test_dir.hpp"
@@ -19,18 +20,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using namespace test_support;
-
-// Polls `done` until true or a generous timeout (only there so that a broken
-// gate fails instead of hanging; no test depends on how fast this is).
-bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout = 60s) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline)
-      return false;
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
-}
 
 TEST(LockstepGate, GrantedPermitsAreTakenWithoutWaiting) {
   LockstepGate gate;

@@ -14,22 +14,13 @@
 #include <vector>
 
 #include "config_text.hpp"
+#include "eventually.hpp"
 
 namespace lauv::daemon {
 namespace {
 
 using namespace std::chrono_literals;
 using namespace test_support;
-
-bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout = 60s) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline)
-      return false;
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
-}
 
 class LoopTruth : public ::testing::Test {
  protected:
