@@ -23,10 +23,14 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)
 
-# Dependencies point one way: platform <- model <- drivers <- daemon (design.md).
+# Dependencies point one way: platform <- model <- drivers <- daemon (design.md);
+# idl (the DDS types) and dds (the Cyclone wrappers) serve drivers, daemon and tools.
 add_subdirectory(platform)
 add_subdirectory(model)
+add_subdirectory(idl)
+add_subdirectory(dds)
 add_subdirectory(daemon)
 add_subdirectory(tools)
 add_subdirectory(config)   # installs the default configuration and scenarios

@@ -16,6 +16,7 @@ endfunction()
 
 add_subdirectory(platform)
 add_subdirectory(model)
+add_subdirectory(dds)
 add_subdirectory(tools)
 add_subdirectory(daemon)
 add_subdirectory(systemd)

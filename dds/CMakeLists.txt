@@ -1,0 +1,14 @@
+# dds/: small RAII wrappers over the Cyclone DDS C API, the QoS of each kind
+# of stream and the topic catalogue, shared by the daemon and every tool.
+add_library(lauv_dds
+  src/dds_error.cpp
+  src/domain.cpp
+  src/qos.cpp
+  src/topics.cpp
+  src/endpoint.cpp
+)
+add_library(lauv::dds ALIAS lauv_dds)
+target_include_directories(lauv_dds PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lauv_dds PUBLIC lauv::idl lauv::platform CycloneDDS::ddsc
+  PRIVATE lauv::build_flags)

@@ -1,0 +1,52 @@
+// The DDS domain and participant of one process. Every lauvsim process pins
+// Cyclone DDS to the configuration it is given: by default the loopback
+// interface, no multicast, unicast discovery to 127.0.0.1 (design.md), so that
+// nothing leaves the machine. A Cyclone XML profile (config/cyclonedds/) can
+// replace the default, for the shore link for example.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lauv::dds {
+
+struct DomainConfig {
+  std::uint32_t domain_id = 0;
+  /// Cyclone XML profile file; empty: the built-in loopback profile below.
+  std::filesystem::path profile;
+  // Built-in profile:
+  std::string interface = "lo";
+  std::vector<std::string> peers{"127.0.0.1"};
+  int max_participants = 32;  // discovery probes participant indices 0..this on each peer
+};
+
+/// The Cyclone XML of the built-in profile (or the profile file's content).
+/// Throws std::runtime_error if the profile file cannot be read.
+std::string cyclone_config_xml(const DomainConfig& config);
+
+/// A domain configured explicitly (dds_create_domain) and one participant in
+/// it. Move-only; deleting it deletes every entity created under it.
+class Participant {
+ public:
+  /// Throws DdsError (e.g. the domain already exists with another
+  /// configuration in this process, or the interface does not exist).
+  explicit Participant(const DomainConfig& config);
+  ~Participant();
+  Participant(Participant&& o) noexcept;
+  Participant& operator=(Participant&&) = delete;
+  Participant(const Participant&) = delete;
+
+  dds_entity_t handle() const noexcept { return participant_; }
+  std::uint32_t domain_id() const noexcept { return domain_id_; }
+
+ private:
+  dds_entity_t domain_ = 0;
+  dds_entity_t participant_ = 0;
+  std::uint32_t domain_id_ = 0;
+};
+
+}  // namespace lauv::dds

@@ -1,0 +1,160 @@
+// Typed writers and readers over the Cyclone C API. A Writer stamps each
+// sample's header with the writer's sequence number and the wall-clock
+// publication time (design.md), so every publisher does it the same way. The
+// data path never throws: write() and take() report failure by their result,
+// so a vanished peer costs a counted error, not a thread.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "lauv/dds/dds_error.hpp"
+#include "lauv/dds/domain.hpp"
+#include "lauv/dds/message_types.hpp"
+#include "lauv/dds/qos.hpp"
+
+namespace lauv::dds {
+
+/// CLOCK_REALTIME in ns since the epoch: the header's publication time.
+std::int64_t wall_time_ns() noexcept;
+
+/// Owns one Cyclone entity (deleted with it). Move-only.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t e) noexcept : e_(e) {}
+  ~Entity();
+  Entity(Entity&& o) noexcept : e_(o.e_) { o.e_ = 0; }
+  Entity& operator=(Entity&& o) noexcept;
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  dds_entity_t handle() const noexcept { return e_; }
+  explicit operator bool() const noexcept { return e_ > 0; }
+
+ private:
+  dds_entity_t e_ = 0;
+};
+
+/// Creates (or finds) the topic `name` of type T. Throws DdsError.
+template <class T>
+Entity create_topic(const Participant& p, const std::string& name) {
+  return Entity(check(
+      dds_create_topic(p.handle(), MessageType<T>::descriptor(), name.c_str(), nullptr, nullptr),
+      ("create topic " + name).c_str()));
+}
+
+template <class T>
+class Writer {
+ public:
+  Writer() = default;
+  /// Throws DdsError.
+  Writer(const Participant& p, const std::string& topic, StreamKind kind,
+         const QosOptions& options = {})
+      : topic_(create_topic<T>(p, topic)), name_(topic) {
+    const Qos qos = make_qos(kind, options);
+    writer_ = Entity(check(dds_create_writer(p.handle(), topic_.handle(), qos.get(), nullptr),
+                           ("create writer " + topic).c_str()));
+  }
+
+  /// Stamps header.seq and header.wall_time_ns, then writes. False on a DDS
+  /// error (counted in errors()).
+  bool write(T& sample) noexcept {
+    sample.header.seq = ++seq_;
+    sample.header.wall_time_ns = wall_time_ns();
+    if (dds_write(writer_.handle(), &sample) < 0) {
+      ++errors_;
+      return false;
+    }
+    return true;
+  }
+  /// Readers currently matched (0: nobody listens, or the peer vanished).
+  std::uint32_t matched() const noexcept {
+    dds_publication_matched_status_t s{};
+    return dds_get_publication_matched_status(writer_.handle(), &s) < 0 ? 0 : s.current_count;
+  }
+  std::uint64_t last_seq() const noexcept { return seq_; }
+  std::uint64_t errors() const noexcept { return errors_; }
+  const std::string& topic() const noexcept { return name_; }
+  dds_entity_t handle() const noexcept { return writer_.handle(); }
+  explicit operator bool() const noexcept { return static_cast<bool>(writer_); }
+
+ private:
+  Entity topic_;
+  Entity writer_;
+  std::string name_;
+  std::uint64_t seq_ = 0;
+  std::uint64_t errors_ = 0;
+};
+
+template <class T>
+class Reader {
+ public:
+  Reader() = default;
+  /// Throws DdsError.
+  Reader(const Participant& p, const std::string& topic, StreamKind kind,
+         const QosOptions& options = {})
+      : topic_(create_topic<T>(p, topic)), name_(topic) {
+    const Qos qos = make_qos(kind, options);
+    reader_ = Entity(check(dds_create_reader(p.handle(), topic_.handle(), qos.get(), nullptr),
+                           ("create reader " + topic).c_str()));
+  }
+
+  /// Takes up to out.size() valid samples into `out` (no allocation); returns
+  /// how many, or a negative Cyclone return code.
+  int take(std::span<T> out) noexcept {
+    constexpr std::size_t kMax = 64;
+    void* ptrs[kMax];
+    dds_sample_info_t infos[kMax];
+    const std::size_t n = out.size() < kMax ? out.size() : kMax;
+    for (std::size_t i = 0; i < n; ++i)
+      ptrs[i] = &out[i];
+    const int got = dds_take(reader_.handle(), ptrs, infos, n, static_cast<uint32_t>(n));
+    if (got <= 0)
+      return got;
+    int valid = 0;  // compact: drop the info-only samples (dispose, no writers)
+    for (int i = 0; i < got; ++i) {
+      if (!infos[i].valid_data)
+        continue;
+      if (valid != i)
+        out[static_cast<std::size_t>(valid)] = out[static_cast<std::size_t>(i)];
+      ++valid;
+    }
+    return valid;
+  }
+  /// One sample; false if none.
+  bool take_one(T& out) noexcept { return take(std::span<T>(&out, 1)) == 1; }
+  /// Writers currently matched.
+  std::uint32_t matched() const noexcept {
+    dds_subscription_matched_status_t s{};
+    return dds_get_subscription_matched_status(reader_.handle(), &s) < 0 ? 0 : s.current_count;
+  }
+  const std::string& topic() const noexcept { return name_; }
+  dds_entity_t handle() const noexcept { return reader_.handle(); }
+  explicit operator bool() const noexcept { return static_cast<bool>(reader_); }
+
+ private:
+  Entity topic_;
+  Entity reader_;
+  std::string name_;
+};
+
+/// Waits for data on any attached reader, or for wake() from another thread.
+class WaitSet {
+ public:
+  explicit WaitSet(const Participant& p);  // throws DdsError
+  /// Triggers when `reader` has data available. Throws DdsError.
+  void attach(dds_entity_t reader);
+  /// Returns the number of triggered entities (0 on timeout), negative on error.
+  int wait(platform::Duration timeout) noexcept;
+  /// Makes a current or the next wait() return at once. Any thread.
+  void wake() noexcept;
+
+ private:
+  Entity waitset_;
+  Entity guard_;
+};
+
+}  // namespace lauv::dds

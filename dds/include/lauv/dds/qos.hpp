@@ -1,0 +1,36 @@
+// The QoS of each kind of stream (docs/topics.md), in one place so that the
+// daemon, the controller and the tools always match:
+//   sensor   best-effort, keep-last 8, volatile: a late sample is worth less
+//            than the next one (reliable in lock-step runs, where every sample
+//            must arrive for the run to be reproducible);
+//   command  reliable, keep-last 1, volatile, with a deadline: only the latest
+//            command matters, and a missed deadline is what the failsafe is for;
+//   latched  reliable, keep-last 1, transient-local: clock, status and
+//            configuration-like topics a late joiner must see at once;
+//   protocol reliable, keep-last 64, volatile: lock-step acknowledgements,
+//            none may be lost.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <memory>
+
+#include "lauv/platform/clock.hpp"
+
+namespace lauv::dds {
+
+enum class StreamKind { kSensor, kCommand, kLatched, kProtocol };
+
+struct QosOptions {
+  bool reliable_sensors = false;                                  // lock-step runs
+  platform::Duration command_deadline = std::chrono::seconds(1);  // 0: none
+};
+
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const noexcept { dds_delete_qos(q); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+Qos make_qos(StreamKind kind, const QosOptions& options = {});
+
+}  // namespace lauv::dds

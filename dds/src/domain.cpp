@@ -1,0 +1,64 @@
+#include "lauv/dds/domain.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "lauv/dds/dds_error.hpp"
+
+namespace lauv::dds {
+
+std::string cyclone_config_xml(const DomainConfig& c) {
+  if (!c.profile.empty()) {
+    std::ifstream f(c.profile);
+    if (!f)
+      throw std::runtime_error("cannot read the Cyclone DDS profile '" + c.profile.string() + "'");
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+  std::ostringstream x;
+  // Loopback only, no multicast: unicast discovery to the listed peers, each
+  // probed on the ports of participant indices 0..max_participants.
+  x << "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\""
+    << c.interface << "\"/></Interfaces><AllowMulticast>false</AllowMulticast></General>"
+    << "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>"
+    << c.max_participants << "</MaxAutoParticipantIndex><Peers>";
+  for (const std::string& p : c.peers)
+    x << "<Peer address=\"" << p << "\"/>";
+  x << "</Peers></Discovery><Tracing><Verbosity>none</Verbosity></Tracing></Domain></CycloneDDS>";
+  return x.str();
+}
+
+Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_id) {
+  const std::string xml = cyclone_config_xml(config);
+  domain_ = dds_create_domain(config.domain_id, xml.c_str());
+  if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET)
+    check(domain_, ("create DDS domain " + std::to_string(config.domain_id)).c_str());
+  // PRECONDITION_NOT_MET: this process already created the domain (another
+  // participant of it); the new participant joins that one.
+  if (domain_ < 0)
+    domain_ = 0;
+  participant_ = dds_create_participant(config.domain_id, nullptr, nullptr);
+  if (participant_ < 0) {
+    const int rc = participant_;
+    if (domain_ > 0)
+      dds_delete(domain_);
+    check(rc, ("create a participant in DDS domain " + std::to_string(config.domain_id)).c_str());
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ > 0)
+    dds_delete(participant_);
+  if (domain_ > 0)
+    dds_delete(domain_);
+}
+
+Participant::Participant(Participant&& o) noexcept
+    : domain_(o.domain_), participant_(o.participant_), domain_id_(o.domain_id_) {
+  o.domain_ = 0;
+  o.participant_ = 0;
+}
+
+}  // namespace lauv::dds

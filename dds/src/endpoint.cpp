@@ -1,0 +1,53 @@
+#include "lauv/dds/endpoint.hpp"
+
+#include <time.h>
+
+namespace lauv::dds {
+
+std::int64_t wall_time_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+Entity::~Entity() {
+  if (e_ > 0)
+    dds_delete(e_);
+}
+
+Entity& Entity::operator=(Entity&& o) noexcept {
+  if (this != &o) {
+    if (e_ > 0)
+      dds_delete(e_);
+    e_ = o.e_;
+    o.e_ = 0;
+  }
+  return *this;
+}
+
+WaitSet::WaitSet(const Participant& p)
+    : waitset_(check(dds_create_waitset(p.handle()), "create a waitset")),
+      guard_(check(dds_create_guardcondition(p.handle()), "create a guard condition")) {
+  check(dds_waitset_attach(waitset_.handle(), guard_.handle(), guard_.handle()),
+        "attach the guard condition");
+}
+
+void WaitSet::attach(dds_entity_t reader) {
+  check(dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS), "set a reader's status mask");
+  check(dds_waitset_attach(waitset_.handle(), reader, reader), "attach a reader to the waitset");
+}
+
+int WaitSet::wait(platform::Duration timeout) noexcept {
+  const int n = dds_waitset_wait(waitset_.handle(), nullptr, 0, timeout.count());
+  bool triggered = false;
+  dds_read_guardcondition(guard_.handle(), &triggered);
+  if (triggered)
+    dds_set_guardcondition(guard_.handle(), false);
+  return n;
+}
+
+void WaitSet::wake() noexcept {
+  dds_set_guardcondition(guard_.handle(), true);
+}
+
+}  // namespace lauv::dds

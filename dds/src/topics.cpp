@@ -1,0 +1,77 @@
+#include "lauv/dds/topics.hpp"
+
+#include <array>
+
+#include "lauv/dds/message_types.hpp"
+
+namespace lauv::dds {
+namespace {
+
+using D = Direction;
+using K = StreamKind;
+
+std::array<TopicSpec, 14> make_catalogue() {
+  std::array<TopicSpec, 14> c{{
+      {topic::kImu, MessageType<lauv_msg_Imu>::idl_name, &lauv_msg_Imu_desc, K::kSensor,
+       D::kDaemonPublishes, true},
+      {topic::kDepth, MessageType<lauv_msg_DepthSensor>::idl_name, &lauv_msg_DepthSensor_desc,
+       K::kSensor, D::kDaemonPublishes, true},
+      {topic::kGps, MessageType<lauv_msg_Gps>::idl_name, &lauv_msg_Gps_desc, K::kSensor,
+       D::kDaemonPublishes, true},
+      {topic::kLbl, MessageType<lauv_msg_LblRange>::idl_name, &lauv_msg_LblRange_desc, K::kSensor,
+       D::kDaemonPublishes, true},
+      {topic::kDvl, MessageType<lauv_msg_Dvl>::idl_name, &lauv_msg_Dvl_desc, K::kSensor,
+       D::kDaemonPublishes, true},
+      {topic::kAltimeter, MessageType<lauv_msg_Altimeter>::idl_name, &lauv_msg_Altimeter_desc,
+       K::kSensor, D::kDaemonPublishes, true},
+      {topic::kThrusterCommand, MessageType<lauv_msg_ThrusterCommand>::idl_name,
+       &lauv_msg_ThrusterCommand_desc, K::kCommand, D::kDaemonSubscribes, true},
+      {topic::kFinCommand, MessageType<lauv_msg_FinCommand>::idl_name, &lauv_msg_FinCommand_desc,
+       K::kCommand, D::kDaemonSubscribes, true},
+      {topic::kThrusterState, MessageType<lauv_msg_ThrusterState>::idl_name,
+       &lauv_msg_ThrusterState_desc, K::kSensor, D::kDaemonPublishes, true},
+      {topic::kFinState, MessageType<lauv_msg_FinState>::idl_name, &lauv_msg_FinState_desc,
+       K::kSensor, D::kDaemonPublishes, true},
+      {topic::kGroundTruth, MessageType<lauv_msg_GroundTruth>::idl_name, &lauv_msg_GroundTruth_desc,
+       K::kSensor, D::kDaemonPublishes, true},
+      {topic::kClock, MessageType<lauv_msg_SimClock>::idl_name, &lauv_msg_SimClock_desc,
+       K::kLatched, D::kDaemonPublishes, false},
+      {topic::kLockstepAck, MessageType<lauv_msg_LockstepAck>::idl_name, &lauv_msg_LockstepAck_desc,
+       K::kProtocol, D::kDaemonSubscribes, false},
+      {topic::kTelemetry, MessageType<lauv_msg_DaemonTelemetry>::idl_name,
+       &lauv_msg_DaemonTelemetry_desc, K::kLatched, D::kDaemonPublishes, false},
+  }};
+  return c;
+}
+
+const std::array<TopicSpec, 14>& catalogue() {
+  static const std::array<TopicSpec, 14> c = make_catalogue();
+  return c;
+}
+
+}  // namespace
+
+std::span<const TopicSpec> topic_catalogue() {
+  return catalogue();
+}
+
+const TopicSpec* find_topic(std::string_view name) {
+  for (const TopicSpec& s : catalogue()) {
+    if (name == s.name)
+      return &s;
+  }
+  return nullptr;
+}
+
+std::string vehicle_topic(std::string_view vehicle, std::string_view name) {
+  std::string t(vehicle);
+  t += '/';
+  t += name;
+  return t;
+}
+
+std::string topic_name(const TopicSpec& spec, std::string_view vehicle) {
+  return spec.per_vehicle ? vehicle_topic(vehicle, spec.name) : std::string(spec.name);
+}
+
+}  // namespace lauv::dds

@@ -1,0 +1,132 @@
+// The Cyclone wrappers in one process: a sample written is taken with its
+// header stamped, names with '-' and '/' are valid topics, and the QoS table
+// keeps a reliable reader away from a best-effort writer (the reason lock-step
+// runs switch sensors to reliable).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+#include <set>
+#include <thread>
+
+#include "lauv/dds/endpoint.hpp"
+#include "lauv/dds/topics.hpp"
+
+namespace lauv::dds {
+namespace {
+
+DomainConfig test_domain() {
+  DomainConfig c;
+  c.domain_id = 171;  // own id: parallel tests do not see each other
+  return c;
+}
+
+template <class Pred>
+bool wait_until(Pred p, std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (p())
+      return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return p();
+}
+
+TEST(DdsEndpoint, WrittenSampleArrivesWithStampedHeader) {
+  Participant p(test_domain());
+  const std::string name = vehicle_topic("lauv_1", topic::kDepth);
+  Writer<lauv_msg_DepthSensor> w(p, name, StreamKind::kSensor, {.reliable_sensors = true});
+  Reader<lauv_msg_DepthSensor> r(p, name, StreamKind::kSensor, {.reliable_sensors = true});
+  ASSERT_TRUE(wait_until([&] { return w.matched() == 1; }));
+
+  lauv_msg_DepthSensor s{};
+  std::strncpy(s.header.vehicle, "lauv_1", sizeof s.header.vehicle - 1);
+  s.header.sim_time_ns = 123'000'000;
+  s.depth = 2.5;
+  const std::int64_t before = wall_time_ns();
+  ASSERT_TRUE(w.write(s));
+  ASSERT_TRUE(w.write(s));
+
+  lauv_msg_DepthSensor got[4]{};
+  int n = 0;
+  ASSERT_TRUE(wait_until([&] {
+    const int k = r.take(std::span(got + n, 4 - n));
+    n += k > 0 ? k : 0;
+    return n == 2;
+  }));
+  EXPECT_STREQ(got[0].header.vehicle, "lauv_1");
+  EXPECT_EQ(got[0].header.sim_time_ns, 123'000'000);
+  EXPECT_EQ(got[0].header.seq, 1u);
+  EXPECT_EQ(got[1].header.seq, 2u);
+  EXPECT_GE(got[0].header.wall_time_ns, before);
+  EXPECT_DOUBLE_EQ(got[1].depth, 2.5);
+}
+
+TEST(DdsEndpoint, ReliableReaderDoesNotMatchBestEffortWriter) {
+  Participant p(test_domain());
+  const std::string name = vehicle_topic("lauv_2", topic::kImu);
+  Writer<lauv_msg_Imu> w(p, name, StreamKind::kSensor);  // best effort
+  Reader<lauv_msg_Imu> best(p, name, StreamKind::kSensor);
+  Reader<lauv_msg_Imu> reliable(p, name, StreamKind::kSensor, {.reliable_sensors = true});
+  ASSERT_TRUE(wait_until([&] { return best.matched() == 1; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(reliable.matched(), 0u);
+  EXPECT_EQ(w.matched(), 1u);
+}
+
+TEST(DdsEndpoint, LatchedTopicReachesALateReader) {
+  Participant p(test_domain());
+  Writer<lauv_msg_SimClock> w(p, topic::kClock, StreamKind::kLatched);
+  lauv_msg_SimClock c{};
+  c.tick = 42;
+  ASSERT_TRUE(w.write(c));
+  Reader<lauv_msg_SimClock> late(p, topic::kClock, StreamKind::kLatched);
+  lauv_msg_SimClock got{};
+  ASSERT_TRUE(wait_until([&] { return late.take_one(got); }));
+  EXPECT_EQ(got.tick, 42);
+}
+
+TEST(DdsEndpoint, WaitSetWakesOnDataAndOnWake) {
+  Participant p(test_domain());
+  Writer<lauv_msg_ThrusterCommand> w(p, "lauv_3/thruster/command", StreamKind::kCommand);
+  Reader<lauv_msg_ThrusterCommand> r(p, "lauv_3/thruster/command", StreamKind::kCommand);
+  WaitSet ws(p);
+  ws.attach(r.handle());
+  EXPECT_EQ(ws.wait(std::chrono::milliseconds(20)), 0);  // nothing yet: times out
+  ws.wake();
+  EXPECT_GT(ws.wait(std::chrono::seconds(5)), 0);
+  ASSERT_TRUE(wait_until([&] { return w.matched() == 1; }));
+  lauv_msg_ThrusterCommand cmd{};
+  cmd.command = 0.5;
+  ASSERT_TRUE(w.write(cmd));
+  EXPECT_GT(ws.wait(std::chrono::seconds(5)), 0);
+  lauv_msg_ThrusterCommand got{};
+  EXPECT_TRUE(r.take_one(got));
+  EXPECT_DOUBLE_EQ(got.command, 0.5);
+}
+
+TEST(DdsTopics, CatalogueNamesEveryTopicOnce) {
+  std::set<std::string> names;
+  for (const TopicSpec& s : topic_catalogue()) {
+    EXPECT_NE(s.descriptor, nullptr) << s.name;
+    EXPECT_TRUE(names.insert(s.name).second) << s.name;
+  }
+  ASSERT_NE(find_topic("imu"), nullptr);
+  EXPECT_EQ(topic_name(*find_topic("imu"), "lauv_1"), "lauv_1/imu");
+  EXPECT_EQ(topic_name(*find_topic(topic::kClock), "lauv_1"), "lauvsim/clock");
+  EXPECT_EQ(find_topic("nope"), nullptr);
+}
+
+TEST(DdsDomain, MissingProfileFileIsAClearError) {
+  DomainConfig c = test_domain();
+  c.profile = "/nonexistent/cyclone.xml";
+  try {
+    Participant p(c);
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/cyclone.xml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace lauv::dds
