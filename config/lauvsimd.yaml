@@ -35,7 +35,7 @@ environment:
                                # world.seabed_collision: true (the DVL and altimeter drivers will range to it)
 
 vehicles:
-  - name: lauv-1                     # letters, digits, - and _: it names the DDS topics
+  - name: lauv_1                     # letters, digits and _: it names the DDS topics
     vehicle_file: vehicles/lauv.yaml # the vehicle's parameters
     origin:                          # WGS-84 position of this vehicle's NED origin
       latitude_deg: 41.1850          # Porto harbour, where the LAUV was developed

@@ -1,5 +1,6 @@
 #include "lauv/daemon/daemon_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -84,11 +85,14 @@ model::EnvironmentParams parse_environment(const YamlSection& s) {
 VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& base_dir) {
   VehicleConfig v;
   v.name = s.text("name");
-  if (v.name.empty() || v.name.size() > 63 ||
-      v.name.find_first_not_of(
-          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
+  // It prefixes the vehicle's DDS topic names, where Cyclone allows letters,
+  // digits and '_' (no '-'), and fills the 31 characters of the sample header.
+  if (v.name.empty() || v.name.size() > 31 ||
+      !std::isalpha(static_cast<unsigned char>(v.name[0])) ||
+      v.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
           std::string::npos) {
-    s.fail("name", "must be 1..63 characters of letters, digits, '-' and '_' (it names topics)");
+    s.fail("name",
+           "must be 1..31 letters, digits and '_', starting with a letter (it names DDS topics)");
   }
   std::filesystem::path file = s.text("vehicle_file");
   v.vehicle_file = file.is_absolute() ? file : base_dir / file;

@@ -87,12 +87,12 @@ inline std::string with_random_current(const std::string& text) {
   return set_key(text, "    sigma:", "0.05");
 }
 
-/// A short open-loop scenario for lauv-1 with commands through the first 1.5 s.
+/// A short open-loop scenario for lauv_1 with commands through the first 1.5 s.
 inline const char* const kShortScenario =
     "commands:\n"
-    "  - {t: 0.0, vehicle: lauv-1, thruster: 0.77}\n"
-    "  - {t: 0.5, vehicle: lauv-1, fins_deg: [0, 8, 0, 8]}\n"
-    "  - {t: 1.2, vehicle: lauv-1, fins_deg: [5, 0, -5, 0]}\n"
-    "  - {t: 1.5, vehicle: lauv-1, thruster: 0.3}\n";
+    "  - {t: 0.0, vehicle: lauv_1, thruster: 0.77}\n"
+    "  - {t: 0.5, vehicle: lauv_1, fins_deg: [0, 8, 0, 8]}\n"
+    "  - {t: 1.2, vehicle: lauv_1, fins_deg: [5, 0, -5, 0]}\n"
+    "  - {t: 1.5, vehicle: lauv_1, thruster: 0.3}\n";
 
 }  // namespace lauv::daemon::test_support

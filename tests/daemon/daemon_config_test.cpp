@@ -54,7 +54,7 @@ TEST_F(DaemonConfigFile, ShippedDefaultLoads) {
   EXPECT_EQ(c.loop.priority, 80);
   EXPECT_EQ(c.loop.realtime, RealtimeRequirement::kDegrade);
   ASSERT_EQ(c.vehicles.size(), 1u);
-  EXPECT_EQ(c.vehicles[0].name, "lauv-1");
+  EXPECT_EQ(c.vehicles[0].name, "lauv_1");
   EXPECT_EQ(c.vehicles[0].vehicle_file, kVehicleFile);
   EXPECT_DOUBLE_EQ(c.vehicles[0].params.mass.mass, 18.0);  // config/vehicles/lauv.yaml
   EXPECT_DOUBLE_EQ(c.world.step, 0.01);
@@ -125,9 +125,9 @@ TEST_F(DaemonConfigFile, UnknownModeListsTheModes) {
 TEST_F(DaemonConfigFile, DuplicateVehicleNameNamesTheSecondEntry) {
   const std::string text = replace_once(
       default_config_text(), "\nlogging:",
-      "\n  - name: lauv-1   # again\n    vehicle_file: " + kVehicleFile + "\n\nlogging:");
-  expect_error(text, {"", line_of(text, "name: lauv-1   # again"), "vehicles[1].name",
-                      "duplicate vehicle name 'lauv-1'"});
+      "\n  - name: lauv_1   # again\n    vehicle_file: " + kVehicleFile + "\n\nlogging:");
+  expect_error(text, {"", line_of(text, "name: lauv_1   # again"), "vehicles[1].name",
+                      "duplicate vehicle name 'lauv_1'"});
 }
 
 TEST_F(DaemonConfigFile, MissingVehicleFileNamesTheEntryAndThePath) {

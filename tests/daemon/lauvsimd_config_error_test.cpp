@@ -109,9 +109,9 @@ TEST_F(LauvsimdConfigError, UnknownMode) {
 TEST_F(LauvsimdConfigError, DuplicateVehicleName) {
   const std::string text = replace_once(
       default_config_text(), "\nlogging:",
-      "\n  - name: lauv-1   # again\n    vehicle_file: " + kVehicleFile + "\n\nlogging:");
-  expect_exit_78(text, at(text, "name: lauv-1   # again") +
-                           "vehicles[1].name: duplicate vehicle name 'lauv-1'");
+      "\n  - name: lauv_1   # again\n    vehicle_file: " + kVehicleFile + "\n\nlogging:");
+  expect_exit_78(text, at(text, "name: lauv_1   # again") +
+                           "vehicles[1].name: duplicate vehicle name 'lauv_1'");
 }
 
 TEST_F(LauvsimdConfigError, MissingVehicleFile) {
@@ -134,7 +134,7 @@ TEST_F(LauvsimdConfigError, BadVehicleFile) {
 TEST_F(LauvsimdConfigError, ScenarioWithUnknownVehicle) {
   const std::string scenario =
       "commands:\n"
-      "  - {t: 0.0, vehicle: lauv-1, thruster: 0.5}\n"
+      "  - {t: 0.0, vehicle: lauv_1, thruster: 0.5}\n"
       "  - {t: 1.0, vehicle: lauv-9, thruster: 0.5}\n";
   expect_exit_78(
       default_config_text(),
@@ -145,8 +145,8 @@ TEST_F(LauvsimdConfigError, ScenarioWithUnknownVehicle) {
 TEST_F(LauvsimdConfigError, ScenarioThrusterOutOfRange) {
   const std::string scenario =
       "commands:\n"
-      "  - {t: 0.0, vehicle: lauv-1, thruster: 0.5}\n"
-      "  - {t: 1.0, vehicle: lauv-1, thruster: 2.0}\n";
+      "  - {t: 0.0, vehicle: lauv_1, thruster: 0.5}\n"
+      "  - {t: 1.0, vehicle: lauv_1, thruster: 2.0}\n";
   expect_exit_78(default_config_text(),
                  (dir_ / "scenario.yaml").string() + ":3: commands[1].thruster: must be in [-1, 1]",
                  scenario);

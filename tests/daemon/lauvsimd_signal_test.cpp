@@ -86,7 +86,7 @@ class LauvsimdSignal : public ::testing::Test {
   // Starts an endless run of two vehicles in `mode`, lets it tick, sends
   // `sig`, and checks the exit, the summary and the trace.
   void stop_mid_run(const std::vector<std::string>& mode_args, int sig) {
-    const auto config = dir_.write("config.yaml", add_vehicle(fast_config_text(), "lauv-2", 5.0));
+    const auto config = dir_.write("config.yaml", add_vehicle(fast_config_text(), "lauv_2", 5.0));
     LaunchOptions o;
     o.args = {"--config",       config.string(),
               "--duration",     "0",
@@ -112,7 +112,7 @@ class LauvsimdSignal : public ::testing::Test {
     EXPECT_EQ(summary.at("trace_rows").get<long long>(), 2 * ticks);
     EXPECT_EQ(summary.at("trace_dropped").get<long long>(), 0);
     EXPECT_EQ(summary.at("state_hash").get<std::string>(), state_hash_of(p.out()));
-    expect_complete_trace(read_text(dir_ / "trace.csv"), ticks, {"lauv-1", "lauv-2"});
+    expect_complete_trace(read_text(dir_ / "trace.csv"), ticks, {"lauv_1", "lauv_2"});
   }
 
   TestDir dir_;

@@ -45,10 +45,10 @@ class ScenarioFile : public ::testing::Test {
 TEST_F(ScenarioFile, EntriesBecomeEventsInTimeThenFileOrder) {
   const Scenario s = Scenario::parse(
       "commands:\n"
-      "  - {t: 2.0, vehicle: lauv-1, thruster: 0.2}\n"
-      "  - {t: 1.0, vehicle: lauv-1, thruster: -0.5}\n"
-      "  - {t: 1.0, vehicle: lauv-1, fins_deg: [0, 8, 0, -8]}\n"
-      "  - {t: 0.015, vehicle: lauv-1, fins: [0.1, 0, 0, 0], thruster: 1.0}\n",
+      "  - {t: 2.0, vehicle: lauv_1, thruster: 0.2}\n"
+      "  - {t: 1.0, vehicle: lauv_1, thruster: -0.5}\n"
+      "  - {t: 1.0, vehicle: lauv_1, fins_deg: [0, 8, 0, -8]}\n"
+      "  - {t: 0.015, vehicle: lauv_1, fins: [0.1, 0, 0, 0], thruster: 1.0}\n",
       "scenario.yaml", vehicles_);
   const auto& e = s.events();
   ASSERT_EQ(e.size(), 4u);
@@ -87,7 +87,7 @@ TEST_F(ScenarioFile, PlayerHandsOutEachDueEventOnce) {
 TEST_F(ScenarioFile, UnknownVehicleNameIsNamed) {
   const std::string text =
       "commands:\n"
-      "  - {t: 0.0, vehicle: lauv-1, thruster: 0.5}\n"
+      "  - {t: 0.0, vehicle: lauv_1, thruster: 0.5}\n"
       "  - {t: 1.0, vehicle: lauv-9, thruster: 0.5}\n";
   expect_error(text, "lauv-9", "commands[1].vehicle", "no vehicle named 'lauv-9'");
 }
@@ -95,24 +95,24 @@ TEST_F(ScenarioFile, UnknownVehicleNameIsNamed) {
 TEST_F(ScenarioFile, ThrusterBeyondOneIsOutOfRange) {
   const std::string text =
       "commands:\n"
-      "  - {t: 0.0, vehicle: lauv-1, thruster: 0.5}\n"
-      "  - {t: 1.0, vehicle: lauv-1, thruster: 2.0}\n";
+      "  - {t: 0.0, vehicle: lauv_1, thruster: 0.5}\n"
+      "  - {t: 1.0, vehicle: lauv_1, thruster: 2.0}\n";
   expect_error(text, "thruster: 2.0", "commands[1].thruster", "[-1, 1]");
 }
 
 TEST_F(ScenarioFile, FinBeyondTheServoLimitIsOutOfRange) {
   // config/vehicles/lauv.yaml: max_angle_deg 25.
-  const std::string text = "commands:\n  - {t: 0.0, vehicle: lauv-1, fins_deg: [0, 26, 0, 0]}\n";
+  const std::string text = "commands:\n  - {t: 0.0, vehicle: lauv_1, fins_deg: [0, 26, 0, 0]}\n";
   expect_error(text, "fins_deg", "commands[0].fins_deg", "fin 1 is beyond the servo limit");
 }
 
 TEST_F(ScenarioFile, CommandWithoutActuatorsIsAnError) {
-  const std::string text = "commands:\n  - {t: 3.0, vehicle: lauv-1}\n";
+  const std::string text = "commands:\n  - {t: 3.0, vehicle: lauv_1}\n";
   expect_error(text, "t: 3.0", "commands[0].t", "needs thruster, fins or fins_deg");
 }
 
 TEST_F(ScenarioFile, NegativeTimeIsOutOfRange) {
-  const std::string text = "commands:\n  - {t: -1.0, vehicle: lauv-1, thruster: 0.1}\n";
+  const std::string text = "commands:\n  - {t: -1.0, vehicle: lauv_1, thruster: 0.1}\n";
   expect_error(text, "t: -1.0", "commands[0].t", "must be 0..1e7");
 }
 

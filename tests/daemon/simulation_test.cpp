@@ -39,7 +39,7 @@ class SimulationStep : public ::testing::Test {
 TEST_F(SimulationStep, CommandAtFiveSecondsIsAppliedAtTheStartOfTick500) {
   // Tick 500 starts at sim time 500 × 10 ms = 5.0 s: it is the step that takes
   // the world from tick count 500 to 501.
-  const Scenario s = scenario("  - {t: 5.0, vehicle: lauv-1, thruster: 0.5}\n");
+  const Scenario s = scenario("  - {t: 5.0, vehicle: lauv_1, thruster: 0.5}\n");
   Simulation sim(config_, s);
   step_to(sim, 499);
   sim.step();  // tick 499, starting at 4.99 s
@@ -52,7 +52,7 @@ TEST_F(SimulationStep, CommandAtFiveSecondsIsAppliedAtTheStartOfTick500) {
 }
 
 TEST_F(SimulationStep, CommandBetweenTicksWaitsForTheNextBoundary) {
-  const Scenario s = scenario("  - {t: 4.995, vehicle: lauv-1, thruster: 0.5}\n");
+  const Scenario s = scenario("  - {t: 4.995, vehicle: lauv_1, thruster: 0.5}\n");
   Simulation sim(config_, s);
   step_to(sim, 500);  // the step starting at 4.99 s is before 4.995 s
   EXPECT_EQ(sim.world().command(0).thruster, 0.0);
@@ -63,8 +63,8 @@ TEST_F(SimulationStep, CommandBetweenTicksWaitsForTheNextBoundary) {
 TEST_F(SimulationStep, CommandsOfTheSameTimeApplyInFileOrder) {
   {
     const Scenario s = scenario(
-        "  - {t: 1.0, vehicle: lauv-1, thruster: 0.3}\n"
-        "  - {t: 1.0, vehicle: lauv-1, thruster: 0.6}\n");
+        "  - {t: 1.0, vehicle: lauv_1, thruster: 0.3}\n"
+        "  - {t: 1.0, vehicle: lauv_1, thruster: 0.6}\n");
     Simulation sim(config_, s);
     step_to(sim, 101);
     EXPECT_EQ(sim.world().command(0).thruster, 0.6);
@@ -72,8 +72,8 @@ TEST_F(SimulationStep, CommandsOfTheSameTimeApplyInFileOrder) {
   }
   {
     const Scenario s = scenario(
-        "  - {t: 1.0, vehicle: lauv-1, thruster: 0.6}\n"
-        "  - {t: 1.0, vehicle: lauv-1, thruster: 0.3}\n");
+        "  - {t: 1.0, vehicle: lauv_1, thruster: 0.6}\n"
+        "  - {t: 1.0, vehicle: lauv_1, thruster: 0.3}\n");
     Simulation sim(config_, s);
     step_to(sim, 101);
     EXPECT_EQ(sim.world().command(0).thruster, 0.3);
@@ -82,8 +82,8 @@ TEST_F(SimulationStep, CommandsOfTheSameTimeApplyInFileOrder) {
 
 TEST_F(SimulationStep, FinCommandKeepsTheThrusterCommand) {
   const Scenario s = scenario(
-      "  - {t: 0.0, vehicle: lauv-1, thruster: 0.4}\n"
-      "  - {t: 0.0, vehicle: lauv-1, fins: [0.0, 0.1, 0.0, 0.1]}\n");
+      "  - {t: 0.0, vehicle: lauv_1, thruster: 0.4}\n"
+      "  - {t: 0.0, vehicle: lauv_1, fins: [0.0, 0.1, 0.0, 0.1]}\n");
   Simulation sim(config_, s);
   sim.step();
   EXPECT_EQ(sim.world().command(0).thruster, 0.4);
@@ -91,7 +91,7 @@ TEST_F(SimulationStep, FinCommandKeepsTheThrusterCommand) {
 }
 
 TEST_F(SimulationStep, ExternalCommandsComeAfterTheScenarios) {
-  const Scenario s = scenario("  - {t: 0.0, vehicle: lauv-1, thruster: 0.3}\n");
+  const Scenario s = scenario("  - {t: 0.0, vehicle: lauv_1, thruster: 0.3}\n");
   Simulation sim(config_, s);
   ActuatorCommandEvent external;
   external.vehicle = 0;
@@ -119,7 +119,7 @@ bool same_bits(double a, double b) {
 
 TEST_F(SimulationStep, CommandsOfATickAreAppliedBeforeItsPhysics) {
   const Scenario s =
-      scenario("  - {t: 0.0, vehicle: lauv-1, thruster: 1.0, fins: [0.2, 0, 0, 0]}\n");
+      scenario("  - {t: 0.0, vehicle: lauv_1, thruster: 1.0, fins: [0.2, 0, 0, 0]}\n");
   model::ActuatorCommand cmd;
   cmd.thruster = 1.0;
   cmd.fin_angle = {0.2, 0, 0, 0};
@@ -145,8 +145,8 @@ TEST_F(SimulationStep, CommandsOfATickAreAppliedBeforeItsPhysics) {
 }
 
 TEST_F(SimulationStep, SameInputsGiveTheSameHashAndACommandChangesIt) {
-  const Scenario s1 = scenario("  - {t: 0.5, vehicle: lauv-1, thruster: 0.5}\n");
-  const Scenario s2 = scenario("  - {t: 0.5, vehicle: lauv-1, thruster: 0.5000001}\n");
+  const Scenario s1 = scenario("  - {t: 0.5, vehicle: lauv_1, thruster: 0.5}\n");
+  const Scenario s2 = scenario("  - {t: 0.5, vehicle: lauv_1, thruster: 0.5000001}\n");
   Simulation a(config_, s1), b(config_, s1), c(config_, s2);
   step_to(a, 50);  // the commands are applied by the step that starts at tick 50
   step_to(b, 50);

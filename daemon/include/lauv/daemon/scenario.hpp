@@ -2,8 +2,8 @@
 // the four fin angles per vehicle), for runs without a controller:
 //
 //   commands:
-//     - {t: 0.0, vehicle: lauv-1, thruster: 0.77}
-//     - {t: 5.0, vehicle: lauv-1, fins_deg: [0, 5, 0, 5]}
+//     - {t: 0.0, vehicle: lauv_1, thruster: 0.77}
+//     - {t: 5.0, vehicle: lauv_1, fins_deg: [0, 5, 0, 5]}
 //
 // Each entry gives a thruster command in [-1, 1], fin angles (fins in rad or
 // fins_deg in degrees, within the vehicle's servo limit), or both. Entries are
