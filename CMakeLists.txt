@@ -31,6 +31,7 @@ add_subdirectory(platform)
 add_subdirectory(model)
 add_subdirectory(idl)
 add_subdirectory(dds)
+add_subdirectory(drivers)
 add_subdirectory(daemon)
 add_subdirectory(tools)
 add_subdirectory(config)   # installs the default configuration and scenarios

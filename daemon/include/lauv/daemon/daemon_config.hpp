@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lauv/drivers/geodetic.hpp"
 #include "lauv/model/vehicle_params.hpp"
 #include "lauv/model/world.hpp"
 #include "lauv/model/yaml_reader.hpp"
@@ -36,11 +37,7 @@ enum class RealtimeRequirement {
   kDegrade,   // say so loudly and run with what was granted
 };
 
-struct GeodeticOrigin {  // WGS-84 position of the NED origin
-  double latitude_deg = 0.0;
-  double longitude_deg = 0.0;
-  double altitude_m = 0.0;
-};
+using drivers::GeodeticOrigin;
 
 struct VehicleConfig {
   std::string name;                    // unique; the DDS topics carry it

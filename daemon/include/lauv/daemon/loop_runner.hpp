@@ -9,12 +9,12 @@
 #include <atomic>
 #include <cstdint>
 
-#include "lauv/daemon/actuator_command_event.hpp"
 #include "lauv/daemon/daemon_config.hpp"
 #include "lauv/daemon/lockstep_gate.hpp"
 #include "lauv/daemon/loop_log.hpp"
 #include "lauv/daemon/simulation.hpp"
 #include "lauv/daemon/tick_sample.hpp"
+#include "lauv/drivers/actuator_command_event.hpp"
 #include "lauv/platform/memory_lock.hpp"
 #include "lauv/platform/spsc_queue.hpp"
 

@@ -15,10 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "lauv/daemon/actuator_command_event.hpp"
 #include "lauv/daemon/daemon_config.hpp"
+#include "lauv/drivers/actuator_command_event.hpp"
 
 namespace lauv::daemon {
+
+using drivers::ActuatorCommandEvent;
 
 class Scenario {
  public:

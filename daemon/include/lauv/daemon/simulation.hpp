@@ -13,10 +13,10 @@
 #include <span>
 #include <vector>
 
-#include "lauv/daemon/actuator_command_event.hpp"
 #include "lauv/daemon/daemon_config.hpp"
 #include "lauv/daemon/scenario.hpp"
 #include "lauv/daemon/state_hash.hpp"
+#include "lauv/drivers/actuator_command_event.hpp"
 #include "lauv/model/world.hpp"
 
 namespace lauv::daemon {

@@ -1,14 +1,14 @@
 // A command for one vehicle's actuators that takes effect at a given sim time.
-// Scenario files produce them, and so will the actuator drivers for commands
-// from the network: both enter the step through the same path (design.md,
-// step 1). Plain data, so it crosses threads through an SPSC queue.
+// Scenario files and the actuator drivers (commands from DDS, once checked)
+// produce them: both enter the step through the same path (design.md, step 1).
+// Plain data, so it crosses threads through an SPSC queue.
 #pragma once
 
 #include <cstdint>
 
 #include "lauv/model/types.hpp"
 
-namespace lauv::daemon {
+namespace lauv::drivers {
 
 struct ActuatorCommandEvent {
   std::int64_t sim_time_ns = 0;  // applied at the first tick boundary at or after it
@@ -19,4 +19,4 @@ struct ActuatorCommandEvent {
   model::FinAngles fins{};  // rad
 };
 
-}  // namespace lauv::daemon
+}  // namespace lauv::drivers

@@ -1,0 +1,12 @@
+# drivers/: the simulated device drivers. Each sensor samples the truth with
+# its noise and timing profile; each actuator driver checks commands and has a
+# failsafe. They fill the DDS types (idl/) but never touch DDS: the daemon
+# publishes what they queue.
+add_library(lauv_drivers
+  src/outgoing_sample.cpp
+)
+add_library(lauv::drivers ALIAS lauv_drivers)
+target_include_directories(lauv_drivers PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lauv_drivers PUBLIC lauv::model lauv::platform lauv::idl
+  PRIVATE lauv::build_flags)
