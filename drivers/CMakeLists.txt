@@ -4,6 +4,8 @@
 # publishes what they queue.
 add_library(lauv_drivers
   src/outgoing_sample.cpp
+  src/command_check.cpp
+  src/actuator_drivers.cpp
 )
 add_library(lauv::drivers ALIAS lauv_drivers)
 target_include_directories(lauv_drivers PUBLIC
