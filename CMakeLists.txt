@@ -31,6 +31,7 @@ add_subdirectory(platform)
 add_subdirectory(model)
 add_subdirectory(idl)
 add_subdirectory(dds)
+add_subdirectory(recording)  # MCAP recordings of the DDS traffic
 add_subdirectory(drivers)
 add_subdirectory(daemon)
 add_subdirectory(tools)

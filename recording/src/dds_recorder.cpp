@@ -1,0 +1,196 @@
+#include "lauv/recording/dds_recorder.hpp"
+
+#include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "lauv/dds/dds_error.hpp"
+#include "lauv/idl/idl_schema.hpp"
+
+namespace lauv::recording {
+
+namespace {
+
+const char* kind_name(dds::StreamKind k) {
+  switch (k) {
+    case dds::StreamKind::kSensor:
+      return "sensor";
+    case dds::StreamKind::kCommand:
+      return "command";
+    case dds::StreamKind::kLatched:
+      return "latched";
+    case dds::StreamKind::kProtocol:
+      return "protocol";
+  }
+  return "?";
+}
+
+/// Best-effort, volatile, keep-all: matches every writer kind and never
+/// holds a writer back (see the header).
+dds::Qos recorder_qos() {
+  dds::Qos q(dds_create_qos());
+  dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+  return q;
+}
+
+std::string library_name(const std::string& configured) {
+  return configured.empty() ? std::string("lauvsim ") + LAUV_VERSION : configured;
+}
+
+}  // namespace
+
+DdsRecorder::DdsRecorder(const dds::Participant& participant, std::span<const RecordedTopic> topics,
+                         const std::filesystem::path& path, const DdsRecorderOptions& options)
+    : path_(path),
+      options_(options),
+      writer_(path, options.profile, library_name(options.library), options.writer),
+      waitset_(participant) {
+  std::set<std::string> names;
+  std::map<std::string, std::uint16_t> schema_ids;  // one Schema per type
+  const dds::Qos qos = recorder_qos();
+  for (const RecordedTopic& t : topics) {
+    if (t.spec == nullptr)
+      throw std::invalid_argument("recording: topic '" + t.name + "' has no catalogue entry");
+    if (!names.insert(t.name).second)
+      throw std::invalid_argument("recording: topic '" + t.name + "' listed twice");
+    auto [it, fresh] = schema_ids.try_emplace(t.spec->idl_name, 0);
+    if (fresh)
+      it->second = writer_.add_schema(t.spec->idl_name, "omgidl", idl::schema_text());
+    auto slot = std::make_unique<Slot>();
+    slot->topic = t.name;
+    slot->channel =
+        writer_.add_channel(it->second, t.name, "cdr", {{"dds_qos", kind_name(t.spec->kind)}});
+    slot->topic_entity =
+        dds::Entity(dds::check(dds_create_topic(participant.handle(), t.spec->descriptor,
+                                                t.name.c_str(), nullptr, nullptr),
+                               ("create topic " + t.name).c_str()));
+    slot->reader = dds::Entity(dds::check(
+        dds_create_reader(participant.handle(), slot->topic_entity.handle(), qos.get(), nullptr),
+        ("create the recording reader of " + t.name).c_str()));
+    waitset_.attach(slot->reader.handle());
+    slots_.push_back(std::move(slot));
+  }
+  // Schemas and channels reach the file before any chunk, and before a kill.
+  writer_.flush();
+  note_error();
+  thread_ = std::thread([this] { run(); });
+}
+
+DdsRecorder::~DdsRecorder() {
+  stop();
+}
+
+void DdsRecorder::note_error() {
+  failures_.store(writer_.write_failures() + take_failures_);
+  chunks_.store(writer_.chunk_count());
+  if (writer_.failed()) {
+    std::lock_guard lock(error_mutex_);
+    if (error_.empty())
+      error_ = writer_.error();
+  }
+}
+
+void DdsRecorder::drain() {
+  constexpr std::uint32_t kBatch = 64;
+  struct ddsi_serdata* samples[kBatch];
+  dds_sample_info_t infos[kBatch];
+  for (const auto& slot : slots_) {
+    for (;;) {
+      const dds_return_t n =
+          dds_takecdr(slot->reader.handle(), samples, kBatch, infos, DDS_ANY_STATE);
+      if (n < 0) {
+        ++take_failures_;
+        break;
+      }
+      const std::int64_t now = dds::wall_time_ns();
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          // Cyclone's serialized form starts with the 4-byte CDR
+          // encapsulation header, which MCAP "cdr" messages carry too.
+          const std::uint32_t size = ddsi_serdata_size(samples[i]);
+          buffer_.resize(size);
+          ddsi_serdata_to_ser(samples[i], 0, size, buffer_.data());
+          const auto publish = infos[i].source_timestamp > 0 ? infos[i].source_timestamp : 0;
+          if (writer_.write_message(slot->channel, ++slot->sequence,
+                                    static_cast<std::uint64_t>(now),
+                                    static_cast<std::uint64_t>(publish), buffer_))
+            slot->recorded.fetch_add(1, std::memory_order_relaxed);
+        }
+        ddsi_serdata_unref(samples[i]);
+      }
+      if (static_cast<std::uint32_t>(n) < kBatch)
+        break;
+    }
+  }
+}
+
+void DdsRecorder::run() {
+  using Clock = std::chrono::steady_clock;
+  const auto period = options_.flush_period.count() > 0
+                          ? options_.flush_period
+                          : std::chrono::nanoseconds(std::chrono::seconds(1));
+  auto next_flush = Clock::now() + period;
+  while (!stop_requested_.load()) {
+    const auto left = next_flush - Clock::now();
+    const auto timeout = std::clamp<std::chrono::nanoseconds>(left, std::chrono::milliseconds(1),
+                                                              std::chrono::milliseconds(200));
+    waitset_.wait(timeout);
+    drain();
+    if (Clock::now() >= next_flush) {
+      writer_.flush();
+      next_flush = Clock::now() + period;
+    }
+    note_error();
+  }
+  drain();
+}
+
+bool DdsRecorder::stop() {
+  if (stopped_)
+    return stop_ok_;
+  stopped_ = true;
+  stop_requested_.store(true);
+  waitset_.wake();
+  if (thread_.joinable())
+    thread_.join();
+  stop_ok_ = writer_.close();
+  note_error();
+  stop_ok_ = stop_ok_ && failures_.load() == 0;
+  for (auto& slot : slots_)
+    slot->reader = dds::Entity();
+  return stop_ok_;
+}
+
+std::vector<RecordedCount> DdsRecorder::counts() const {
+  std::vector<RecordedCount> out;
+  out.reserve(slots_.size());
+  for (const auto& slot : slots_)
+    out.push_back({slot->topic, slot->recorded.load(std::memory_order_relaxed)});
+  return out;
+}
+
+std::uint64_t DdsRecorder::recorded(std::string_view topic) const {
+  for (const auto& slot : slots_)
+    if (slot->topic == topic)
+      return slot->recorded.load(std::memory_order_relaxed);
+  return 0;
+}
+
+std::uint64_t DdsRecorder::total_recorded() const noexcept {
+  std::uint64_t n = 0;
+  for (const auto& slot : slots_)
+    n += slot->recorded.load(std::memory_order_relaxed);
+  return n;
+}
+
+std::string DdsRecorder::error() const {
+  std::lock_guard lock(error_mutex_);
+  return error_;
+}
+
+}  // namespace lauv::recording

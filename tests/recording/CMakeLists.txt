@@ -1,0 +1,1 @@
+lauv_add_test(recording_test SOURCES mcap_writer_test.cpp LIBS lauv::recording)
