@@ -1,2 +1,3 @@
 # tools/: command-line programs built on the libraries.
 add_subdirectory(lauvsim)
+add_subdirectory(lauvsim-autopilot)

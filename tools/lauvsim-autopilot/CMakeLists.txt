@@ -1,0 +1,15 @@
+# lauvsim-autopilot: the example controller, a separate process that flies a
+# mission file against the simulator's DDS topics (docs/autopilot.md).
+# lauv_autopilot is its DDS-free part (mission file, estimator, control laws),
+# unit-tested on its own and against model::World.
+add_library(lauv_autopilot
+  src/mission.cpp
+  src/plant_model.cpp
+  src/estimator.cpp
+  src/control_laws.cpp
+  src/autopilot.cpp
+)
+add_library(lauv::autopilot ALIAS lauv_autopilot)
+target_include_directories(lauv_autopilot PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lauv_autopilot PUBLIC lauv::model PRIVATE lauv::build_flags)
