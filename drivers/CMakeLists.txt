@@ -4,6 +4,18 @@
 # publishes what they queue.
 add_library(lauv_drivers
   src/outgoing_sample.cpp
+  src/noise_model.cpp
+  src/timing_model.cpp
+  src/geodetic.cpp
+  src/sampled_sensor.cpp
+  src/imu_driver.cpp
+  src/depth_driver.cpp
+  src/gps_driver.cpp
+  src/lbl_driver.cpp
+  src/dvl_driver.cpp
+  src/altimeter_driver.cpp
+  src/device_profile.cpp
+  src/vehicle_sensors.cpp
   src/command_check.cpp
   src/actuator_drivers.cpp
 )

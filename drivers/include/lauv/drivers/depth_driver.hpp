@@ -1,0 +1,34 @@
+// The pressure sensor (a Keller-class piezoresistive transducer on the LAUV),
+// at the CB (its offset is not modelled). The device measures absolute
+// pressure, p = p_atm + ρ g max(depth, 0) (ρ and g of the vehicle file), with
+// its noise; like the real driver, this one derives the depth from the noisy
+// pressure, depth = (p − p_atm) / (ρ_driver g), so pressure noise, bias and
+// quantisation show in the depth exactly as they would on the vehicle.
+#pragma once
+
+#include "lauv/drivers/noise_model.hpp"
+#include "lauv/drivers/sampled_sensor.hpp"
+
+namespace lauv::drivers {
+
+struct DepthProfile {
+  TimingProfile timing;
+  NoiseProfile pressure;                      // Pa
+  double atmospheric_pressure_pa = 101325.0;  // p_atm, also the driver's assumed value
+  /// Water density the driver assumes to convert pressure to depth; 0: the
+  /// vehicle file's ρ (a fresh-water driver in salt water would set 1000 here).
+  double driver_water_density = 0.0;
+};
+
+class DepthDriver final : public SampledSensor {
+ public:
+  DepthDriver(const DepthProfile& profile, const SensorSetup& setup);
+
+ private:
+  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+
+  DepthProfile profile_;
+  NoiseChannel pressure_;
+};
+
+}  // namespace lauv::drivers

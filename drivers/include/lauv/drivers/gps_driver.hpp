@@ -1,0 +1,53 @@
+// The GPS receiver (a u-blox-class receiver on the LAUV). Its antenna sits
+// `antenna_height_m` above the CB on the body's −z axis. A fix needs the
+// antenna within `max_antenna_depth_m` of the surface, continuously for
+// `time_to_first_fix_s` (counted from the first tick at which it surfaced,
+// the start of the run included): water blocks GPS, and a receiver that lost
+// its satellites needs time to reacquire. Without a fix the sample has
+// valid = false, satellites 0, hdop 99.99 and zero position and velocity.
+//
+// With a fix: WGS-84 latitude, longitude and ellipsoidal height of the
+// antenna's NED position plus the position error (north and east from the
+// horizontal profile, down from the vertical one, metres), converted exactly
+// (geodetic.hpp); speed over ground and course over ground (rad in [0, 2π))
+// of the NED velocity, each with its own noise.
+#pragma once
+
+#include <cstdint>
+
+#include "lauv/drivers/geodetic.hpp"
+#include "lauv/drivers/noise_model.hpp"
+#include "lauv/drivers/sampled_sensor.hpp"
+
+namespace lauv::drivers {
+
+struct GpsProfile {
+  TimingProfile timing;
+  double antenna_height_m = 0.1;     // above the CB, along body −z
+  double max_antenna_depth_m = 0.5;  // antenna depth at or above which it sees the sky
+  double time_to_first_fix_s = 5.0;  // after surfacing
+  std::uint32_t satellites = 9;      // reported with a fix
+  double hdop = 0.9;                 // reported with a fix
+  NoiseProfile horizontal;           // north and east error, m
+  NoiseProfile vertical;             // down error, m
+  NoiseProfile speed;                // speed over ground, m/s
+  NoiseProfile course;               // course over ground, rad
+};
+
+class GpsDriver final : public SampledSensor {
+ public:
+  GpsDriver(const GpsProfile& profile, const GeodeticOrigin& origin, const SensorSetup& setup);
+
+ private:
+  void observe(const SensorContext& ctx) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  model::Vector3 antenna_ned(const SensorContext& ctx) const noexcept;
+
+  GpsProfile profile_;
+  LocalTangentPlane plane_;
+  std::int64_t ttff_ns_;
+  std::int64_t surfaced_since_ns_ = -1;  // −1: antenna under water
+  NoiseChannel north_, east_, down_, speed_, course_;
+};
+
+}  // namespace lauv::drivers

@@ -1,0 +1,39 @@
+// The IMU/AHRS (a MicroStrain 3DM-GX-class unit on the LAUV), mounted at the
+// CB with its axes along the body axes (lever arm not modelled):
+//   angular velocity  ω = (p, q, r) + gyro noise
+//   specific force    f = a − g, a = v̇ + ω × v (the CB's inertial
+//                     acceleration in body axes, from the step's ν̇ and ν),
+//                     g = R(q)ᵀ (0, 0, g): level and at rest it reads (0, 0, −g)
+//   attitude          ZYX roll, pitch, yaw of the truth + the AHRS filter's error
+//   heading           yaw wrapped to [0, 2π) + the compass error (its own channel)
+#pragma once
+
+#include <array>
+
+#include "lauv/drivers/noise_model.hpp"
+#include "lauv/drivers/sampled_sensor.hpp"
+
+namespace lauv::drivers {
+
+struct ImuProfile {
+  TimingProfile timing;
+  NoiseProfile gyro;           // per axis, rad/s
+  NoiseProfile accelerometer;  // per axis, m/s²
+  NoiseProfile roll_pitch;     // AHRS roll and pitch, rad
+  NoiseProfile yaw;            // AHRS yaw, rad
+  NoiseProfile heading;        // compass heading, rad
+};
+
+class ImuDriver final : public SampledSensor {
+ public:
+  ImuDriver(const ImuProfile& profile, const SensorSetup& setup);
+
+ private:
+  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+
+  std::array<NoiseChannel, 3> gyro_;
+  std::array<NoiseChannel, 3> accel_;
+  NoiseChannel roll_, pitch_, yaw_, heading_;
+};
+
+}  // namespace lauv::drivers

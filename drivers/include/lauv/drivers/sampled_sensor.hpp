@@ -1,0 +1,71 @@
+// What every simulated sensor shares: its schedule and latency (TimingModel),
+// its two seeded random streams, and the path of a sample from the truth to
+// the sink. A concrete sensor only says what it measures (measure()).
+//
+// Seeding: the measurement noise of sensor <topic> of vehicle <vehicle> draws
+// from RandomStream(derive_seed(master, hash_name("<vehicle>/<topic>"))), its
+// latency and dropouts from derive_seed(master, hash_name("<vehicle>/<topic>/timing")).
+// So adding or removing a sensor changes no other sensor's numbers, and
+// changing a latency profile changes no measurement.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "lauv/drivers/sensor_driver.hpp"
+#include "lauv/drivers/timing_model.hpp"
+#include "lauv/model/random_stream.hpp"
+
+namespace lauv::drivers {
+
+/// What every sensor is built from besides its own profile.
+struct SensorSetup {
+  std::string vehicle_name;
+  std::uint64_t master_seed = 0;
+  std::int64_t tick_period_ns = 10'000'000;
+};
+
+/// The seed of the stream named "<vehicle>/<name>".
+std::uint64_t sensor_stream_seed(std::uint64_t master_seed, const std::string& vehicle,
+                                 std::string_view name);
+
+class SampledSensor : public SensorDriver {
+ public:
+  std::string_view topic() const noexcept override { return topic_; }
+  StreamId stream() const noexcept override { return stream_; }
+  double rate_hz() const noexcept override { return timing_.rate_hz(); }
+  /// observe(), then, when due: measure(), draw the release, push.
+  int sample(const SensorContext& ctx, SampleSink& sink) noexcept final;
+
+  const TimingModel& timing() const noexcept { return timing_; }
+  /// Samples lost by the dropout model so far.
+  std::int64_t dropped() const noexcept { return dropped_; }
+
+ protected:
+  /// Throws ConfigFileError if the rate is not a whole number of ticks.
+  SampledSensor(const char* topic, StreamId stream, const TimingProfile& timing,
+                const SensorSetup& setup);
+
+  /// Called every tick before the schedule is checked (e.g. the GPS counts
+  /// the time since the antenna surfaced).
+  virtual void observe(const SensorContext& /*ctx*/) noexcept {}
+  /// Fills out.msg (header included) for the sample due at ctx's tick and
+  /// returns the sim time at which the device has it (normally
+  /// ctx.sim_time_ns; later for an acoustic reply). out.msg is zeroed.
+  virtual std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept = 0;
+
+  /// Time between two samples, s (the bias walk's integration step).
+  double interval_s() const noexcept { return static_cast<double>(timing_.period_ns()) * 1e-9; }
+
+  model::RandomStream noise_;  // measurement noise (and measurement-side events)
+
+ private:
+  const char* topic_;
+  StreamId stream_;
+  model::RandomStream timing_random_;
+  TimingModel timing_;
+  std::int64_t dropped_ = 0;
+};
+
+}  // namespace lauv::drivers

@@ -1,0 +1,29 @@
+#include "lauv/drivers/altimeter_driver.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace lauv::drivers {
+
+AltimeterDriver::AltimeterDriver(const AltimeterProfile& profile, const SensorSetup& setup)
+    : SampledSensor("altimeter", StreamId::kAltimeter, profile.timing, setup), profile_(profile) {
+  altitude_ = NoiseChannel(profile.altitude, interval_s(), noise_);
+}
+
+std::int64_t AltimeterDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+  const double altitude = ctx.environment->altitude(ctx.state->position.z());
+  // cos φ cos θ: the NED down component of the body z axis (the beam).
+  const double down = ctx.state->attitude.toRotationMatrix()(2, 2);
+  const double beam = down > 0.0 ? altitude / down : std::numeric_limits<double>::infinity();
+  const bool valid = std::isfinite(beam) && altitude > 0.0 && beam >= profile_.min_range_m &&
+                     beam <= profile_.max_range_m;
+  const double h = altitude_.apply(valid ? altitude : 0.0, noise_);
+
+  lauv_msg_Altimeter& m = out.msg.altimeter;
+  fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
+  m.valid = valid;
+  m.altitude = valid ? h : 0.0;
+  return ctx.sim_time_ns;
+}
+
+}  // namespace lauv::drivers

@@ -1,0 +1,35 @@
+#include "lauv/drivers/dvl_driver.hpp"
+
+#include <cmath>
+
+namespace lauv::drivers {
+
+DvlDriver::DvlDriver(const DvlProfile& profile, const SensorSetup& setup)
+    : SampledSensor("dvl", StreamId::kDvl, profile.timing, setup), profile_(profile) {
+  const double dt = interval_s();
+  for (auto& c : velocity_)
+    c = NoiseChannel(profile.velocity, dt, noise_);
+  altitude_ = NoiseChannel(profile.altitude, dt, noise_);
+}
+
+std::int64_t DvlDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+  const double altitude = ctx.environment->altitude(ctx.state->position.z());
+  const bool lock = std::isfinite(altitude) && altitude >= profile_.min_altitude_m &&
+                    altitude <= profile_.max_altitude_m;
+  double v[3];
+  for (int i = 0; i < 3; ++i)
+    v[i] = velocity_[static_cast<std::size_t>(i)].apply(ctx.state->nu[i], noise_);
+  const double h = altitude_.apply(lock ? altitude : 0.0, noise_);
+
+  lauv_msg_Dvl& m = out.msg.dvl;
+  fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
+  m.bottom_lock = lock;
+  if (lock) {
+    for (int i = 0; i < 3; ++i)
+      m.velocity[i] = v[i];
+    m.altitude = h;
+  }
+  return ctx.sim_time_ns;
+}
+
+}  // namespace lauv::drivers

@@ -1,0 +1,167 @@
+#include "lauv/drivers/timing_model.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string_view>
+
+#include "lauv/model/yaml_reader.hpp"
+
+namespace lauv::drivers {
+namespace {
+
+using model::ConfigFileError;
+
+// Whitespace-separated fields of a line.
+std::vector<std::string_view> fields_of(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+      ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+      ++i;
+    if (i > start)
+      out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+}  // namespace
+
+LatencyHistogram load_latency_histogram(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const std::string text = model::read_config_file(path, "latency histogram");
+  LatencyHistogram h;
+  std::uint64_t total = 0;
+  int line_no = 0;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    const std::vector<std::string_view> f = fields_of(line);
+    if (f.empty() || f[0].front() == '#')
+      continue;
+    if (f.size() < 2) {
+      throw ConfigFileError(file, line_no, "",
+                            "expected 'latency_us count [count ...]', got '" + line + "'");
+    }
+    double us = 0.0;
+    const auto [end, ec] = std::from_chars(f[0].data(), f[0].data() + f[0].size(), us);
+    if (ec != std::errc() || end != f[0].data() + f[0].size() || !std::isfinite(us) || us < 0.0) {
+      throw ConfigFileError(
+          file, line_no, "",
+          "the latency must be a number of microseconds >= 0, got '" + std::string(f[0]) + "'");
+    }
+    if (!h.latency_s.empty() && us * 1e-6 <= h.latency_s.back()) {
+      throw ConfigFileError(file, line_no, "", "latencies must be strictly increasing");
+    }
+    std::uint64_t count = 0;
+    for (std::size_t i = 1; i < f.size(); ++i) {
+      std::uint64_t c = 0;
+      const auto [cend, cec] = std::from_chars(f[i].data(), f[i].data() + f[i].size(), c);
+      if (cec != std::errc() || cend != f[i].data() + f[i].size()) {
+        throw ConfigFileError(
+            file, line_no, "",
+            "a count must be a whole number >= 0, got '" + std::string(f[i]) + "'");
+      }
+      count += c;
+    }
+    total += count;
+    if (total > (std::uint64_t{1} << 53)) {
+      throw ConfigFileError(file, line_no, "", "the counts add up to more than 2^53");
+    }
+    h.latency_s.push_back(us * 1e-6);
+    h.cumulative.push_back(total);
+  }
+  if (total == 0) {
+    throw ConfigFileError(file, 0, "",
+                          "the histogram has no counts (expected lines 'latency_us count')");
+  }
+  return h;
+}
+
+std::int64_t ticks_per_sample(double rate_hz, std::int64_t tick_period_ns,
+                              const ConfigLocation& where) {
+  const double tick_s = static_cast<double>(tick_period_ns) * 1e-9;
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
+    throw ConfigFileError(where.file, where.line, where.key, "the rate must be > 0 Hz");
+  }
+  const double ticks = 1.0 / (rate_hz * tick_s);
+  const double whole = std::round(ticks);
+  std::ostringstream problem;
+  problem << rate_hz << " Hz is ";
+  if (whole < 1.0) {
+    problem << "faster than the loop (" << 1.0 / tick_s << " Hz)";
+    throw ConfigFileError(where.file, where.line, where.key, problem.str());
+  }
+  if (std::abs(ticks - whole) > 1e-9 * whole || whole > 1e12) {
+    problem << "not a whole number of " << tick_s * 1e3 << " ms ticks (" << ticks
+            << " ticks); use a rate that divides " << 1.0 / tick_s << " Hz, e.g. "
+            << 1.0 / (tick_s * std::max(1.0, std::floor(ticks))) << " Hz";
+    throw ConfigFileError(where.file, where.line, where.key, problem.str());
+  }
+  return static_cast<std::int64_t>(whole);
+}
+
+TimingModel::TimingModel(const TimingProfile& profile, std::int64_t tick_period_ns)
+    : profile_(profile),
+      tick_period_ns_(tick_period_ns),
+      period_ticks_(ticks_per_sample(profile.rate_hz, tick_period_ns, profile.rate_location)),
+      last_release_ns_(std::numeric_limits<std::int64_t>::min()) {}
+
+double TimingModel::rate_hz() const noexcept {
+  return 1e9 / static_cast<double>(period_ticks_ * tick_period_ns_);
+}
+
+bool TimingModel::due(std::int64_t tick) const noexcept {
+  return tick >= profile_.phase_ticks && (tick - profile_.phase_ticks) % period_ticks_ == 0;
+}
+
+double TimingModel::draw_latency_s(model::RandomStream& random) noexcept {
+  const double base = profile_.latency_s;
+  switch (profile_.jitter) {
+    case JitterKind::kNone:
+      return base;
+    case JitterKind::kNormal: {
+      // Truncated normal by rejection: with base ≥ 0 each try is accepted with
+      // probability ≥ 1/2, so the bound is never reached in practice.
+      for (int i = 0; i < 64; ++i) {
+        const double l = base + profile_.jitter_s * random.normal();
+        if (l >= 0.0)
+          return l;
+      }
+      return base;
+    }
+    case JitterKind::kUniform:
+      return base + profile_.jitter_s * random.uniform();
+    case JitterKind::kExponential:
+      return base - profile_.jitter_s * std::log(1.0 - random.uniform());
+    case JitterKind::kHistogram: {
+      const auto& h = profile_.histogram;
+      if (h.total() == 0)
+        return base;
+      const auto k = static_cast<std::uint64_t>(random.uniform() * static_cast<double>(h.total()));
+      const auto it = std::upper_bound(h.cumulative.begin(), h.cumulative.end(), k);
+      const auto i = static_cast<std::size_t>(it - h.cumulative.begin());
+      return base + h.latency_s[std::min(i, h.latency_s.size() - 1)];
+    }
+  }
+  return base;
+}
+
+TimingModel::Release TimingModel::draw_release(std::int64_t sample_time_ns,
+                                               model::RandomStream& random) noexcept {
+  const bool dropped = random.uniform() < profile_.dropout;
+  const double latency = draw_latency_s(random);
+  if (dropped)
+    return {true, 0};
+  const std::int64_t release =
+      std::max<std::int64_t>(sample_time_ns + std::llround(latency * 1e9), last_release_ns_);
+  last_release_ns_ = release;
+  return {false, release};
+}
+
+}  // namespace lauv::drivers
