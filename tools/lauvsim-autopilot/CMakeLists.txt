@@ -13,3 +13,12 @@ add_library(lauv::autopilot ALIAS lauv_autopilot)
 target_include_directories(lauv_autopilot PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lauv_autopilot PUBLIC lauv::model PRIVATE lauv::build_flags)
+
+add_executable(lauvsim-autopilot
+  main.cpp
+  autopilot_node.cpp
+  summary_report.cpp
+)
+target_link_libraries(lauvsim-autopilot PRIVATE
+  lauv::autopilot lauv::dds CLI11::CLI11 nlohmann_json::nlohmann_json lauv::build_flags)
+install(TARGETS lauvsim-autopilot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

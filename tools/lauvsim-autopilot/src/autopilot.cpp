@@ -55,9 +55,9 @@ ControlOutput Autopilot::step(const Estimate& e, std::int64_t sim_time_ns) {
     begin_phase(0, 0.0);
   }
   // A step never goes back in time; a repeated time integrates nothing.
-  const double dt = static_cast<double>(std::max<std::int64_t>(sim_time_ns - last_ns_, 0)) * 1e-9;
+  const double dt = static_cast<double>(std::max<std::int64_t>(sim_time_ns - last_ns_, 0)) / 1e9;
   last_ns_ = std::max(last_ns_, sim_time_ns);
-  const double now = static_cast<double>(last_ns_ - start_ns_) * 1e-9;
+  const double now = static_cast<double>(last_ns_ - start_ns_) / 1e9;
   elapsed_ = now;
   ++steps_;
 

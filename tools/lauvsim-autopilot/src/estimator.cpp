@@ -47,7 +47,7 @@ void Estimator::add(const DepthSample& s) {
     return;
   }
   if (have_depth_ && s.sim_time_ns > last_depth_.sim_time_ns) {
-    const double dt = static_cast<double>(s.sim_time_ns - last_depth_.sim_time_ns) * 1e-9;
+    const double dt = static_cast<double>(s.sim_time_ns - last_depth_.sim_time_ns) / 1e9;
     const double raw = (s.depth - last_depth_.depth) / dt;
     const double a = tau_ > 0.0 ? dt / (tau_ + dt) : 1.0;  // first-order low-pass
     e_.depth_rate += a * (raw - e_.depth_rate);

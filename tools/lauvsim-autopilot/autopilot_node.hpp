@@ -1,0 +1,42 @@
+// The DDS side of lauvsim-autopilot: subscribes the vehicle's sensor topics
+// and the sim clock, runs the Autopilot on the control schedule (free-running
+// or lock-step, docs/autopilot.md) and publishes the thruster and fin
+// commands. Everything that decides (lauv::autopilot) is DDS-free; this file
+// only moves samples in and commands out, and keeps the protocol.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "lauv/autopilot/control_laws.hpp"
+#include "lauv/autopilot/mission.hpp"
+#include "lauv/autopilot/plant_model.hpp"
+#include "lauv/dds/domain.hpp"
+
+namespace lauv::autopilot {
+
+inline constexpr int kExitComplete = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 64;
+inline constexpr int kExitBadMission = 78;
+
+struct NodeOptions {
+  dds::DomainConfig domain;
+  std::string vehicle = "lauv_1";
+  std::string controller = "autopilot";  // the lock-step controller name
+  bool lockstep = false;
+  double control_rate = 10.0;  // Hz of sim time
+  double data_timeout = 10.0;  // s of wall time without the data it needs: exit 1
+  std::filesystem::path json_summary;
+  Mission mission;
+  PlantModel plant;
+  ControlGains gains;
+};
+
+/// Runs until the mission is over, `stop` becomes true, or the data stops.
+/// Returns the process exit code; prints the summary on stdout, progress and
+/// errors on stderr.
+int run_node(const NodeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace lauv::autopilot
