@@ -8,3 +8,9 @@ lauv_add_test(recording_mcap_validation_test SOURCES mcap_validation_test.cpp
   LIBS lauv::recording nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_mcap_validation_test PRIVATE
   LAUV_NPM_DIR="${PROJECT_SOURCE_DIR}/build/npm")
+
+# `lauvsim record-info`, run as a user runs it.
+lauv_add_test(recording_record_info_cli_test SOURCES record_info_cli_test.cpp
+  LIBS lauv::recording nlohmann_json::nlohmann_json)
+target_compile_definitions(recording_record_info_cli_test PRIVATE LAUVSIM_EXE="$<TARGET_FILE:lauvsim>")
+add_dependencies(recording_record_info_cli_test lauvsim)

@@ -6,7 +6,8 @@ add_executable(lauvsim
   trim_command.cpp
   stability_command.cpp
   simulate_command.cpp
+  record_info_command.cpp
 )
 target_link_libraries(lauvsim PRIVATE
-  lauv::model CLI11::CLI11 nlohmann_json::nlohmann_json lauv::build_flags)
+  lauv::model lauv::recording CLI11::CLI11 nlohmann_json::nlohmann_json lauv::build_flags)
 install(TARGETS lauvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -29,4 +29,7 @@ void add_stability_command(CLI::App& app);
 /// `lauvsim simulate`: an open-loop run of one vehicle, no daemon and no DDS.
 void add_simulate_command(CLI::App& app);
 
+/// `lauvsim record-info`: channels and counts of an MCAP recording, closed or truncated.
+void add_record_info_command(CLI::App& app);
+
 }  // namespace lauv::tools

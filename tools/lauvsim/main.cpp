@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_trim_command(app);
   add_stability_command(app);
   add_simulate_command(app);
+  add_record_info_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
