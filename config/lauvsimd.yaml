@@ -53,4 +53,17 @@ logging:
   # file: /var/log/lauvsim/lauvsimd.log   # for sink: file (LogsDirectory= of the unit)
 
 telemetry:
-  period_s: 1.0         # how often latency/load figures are logged and sent as STATUS=
+  period_s: 1.0         # how often latency/load figures are logged, sent as STATUS= and published
+
+dds:                    # the simulated drivers' topics (docs/topics.md)
+  enabled: true         # false: no DDS at all (scenario-only runs)
+  domain: 73            # DDS domain id; the controller must use the same
+  # profile: cyclonedds/vehicle-local.xml  # Cyclone XML; default: built-in loopback profile
+                        # (interface lo, no multicast, unicast discovery to 127.0.0.1)
+  truth_rate_hz: 10     # ground truth per vehicle (topic <vehicle>/truth); divides the tick rate
+  clock_rate_hz: 10     # lauvsim/clock outside lock-step (in lock-step: every tick)
+
+lockstep:               # mode lockstep: advance only when every controller acknowledged the tick
+  controllers: [autopilot]  # names the controllers put in their acknowledgements
+  tick_timeout_s: 10    # a controller this late for a tick stops the run (exit 1), naming it
+  start_timeout_s: 60   # for tick 0: time for the controllers to start

@@ -11,6 +11,10 @@ add_library(lauv_daemon
   src/loop_runner.cpp
   src/realtime_setup.cpp
   src/logging.cpp
+  src/lockstep_coordinator.cpp
+  src/sample_publisher.cpp
+  src/command_receiver.cpp
+  src/dds_interface.cpp
   src/daemon.cpp
 )
 add_library(lauv::daemon ALIAS lauv_daemon)

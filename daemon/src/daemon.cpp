@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "lauv/daemon/dds_interface.hpp"
 #include "lauv/daemon/logging.hpp"
 #include "lauv/daemon/loop_runner.hpp"
 #include "lauv/daemon/realtime_setup.hpp"
@@ -30,6 +31,7 @@ using platform::MonotonicClock;
 constexpr std::size_t kSampleQueue = 1 << 16;
 constexpr std::size_t kTruthQueue = 1 << 16;
 constexpr std::size_t kCommandQueue = 1024;
+constexpr std::size_t kOutgoingQueue = 1 << 15;
 constexpr auto kSupervisorPeriod = std::chrono::milliseconds(20);
 
 DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
@@ -46,6 +48,16 @@ DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
   }
   if (o.scenario)
     c.scenario = *o.scenario;
+  if (o.domain)
+    c.dds.domain = *o.domain;
+  if (c.mode == RunMode::kLockstep && c.dds.enabled && c.lockstep.controllers.empty()) {
+    throw model::ConfigFileError(c.source, 0, "lockstep.controllers",
+                                 "mode lockstep needs the controllers that acknowledge each tick");
+  }
+  if (!o.record.empty() && !c.dds.enabled) {
+    throw model::ConfigFileError(c.source, 0, "dds.enabled",
+                                 "--record records DDS samples: DDS must be enabled");
+  }
   if (!c.scenario.empty())
     scenario = Scenario::load(c.scenario, c.vehicles);
   return c;
@@ -74,6 +86,16 @@ void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns) {
       break;
     case LoopLogKind::kResumed:
       spdlog::warn("loop released at tick {}", e.a);
+      break;
+    case LoopLogKind::kFailsafe:
+      spdlog::warn(
+          "vehicle {}: actuator commands stopped at t={:.2f}s: failsafe engaged (thrust 0, fins "
+          "neutral) until the next command",
+          e.b, t);
+      break;
+    case LoopLogKind::kSamplesDropped:
+      spdlog::error("tick {}: the DDS publisher queue is full: {} driver sample(s) dropped so far",
+                    e.a, e.b);
       break;
     case LoopLogKind::kNonFiniteState:
       spdlog::critical(
@@ -326,14 +348,35 @@ int run_daemon(const DaemonOptions& options) {
   LoopLog loop_log;
   LockstepGate gate;
   LoopControl control;
-  LoopRunner runner(config, *sim, control,
-                    LoopChannels{&samples, truth.get(), &commands, &loop_log, &gate},
-                    max_ticks_of(config));
+  std::unique_ptr<platform::SpscQueue<drivers::OutgoingSample>> outgoing;
+  std::unique_ptr<QueueSink> outgoing_sink;
+  std::unique_ptr<DdsInterface> dds;
+  if (config.dds.enabled) {
+    try {
+      outgoing = std::make_unique<platform::SpscQueue<drivers::OutgoingSample>>(kOutgoingQueue);
+      outgoing_sink = std::make_unique<QueueSink>(*outgoing, config.mode != RunMode::kRealtime);
+      dds = std::make_unique<DdsInterface>(config, *outgoing, commands, &gate);
+    } catch (const std::exception& e) {
+      spdlog::critical("cannot start the DDS side (domain {}): {}", config.dds.domain, e.what());
+      return kExitFailure;
+    }
+    spdlog::info("DDS: domain {}, {}; {} vehicle(s), topics '<vehicle>/<device>'",
+                 config.dds.domain,
+                 config.dds.profile.empty() ? std::string("loopback profile (lo, no multicast)")
+                                            : "profile " + config.dds.profile.string(),
+                 config.vehicles.size());
+  }
+  LoopRunner runner(
+      config, *sim, control,
+      LoopChannels{&samples, truth.get(), &commands, &loop_log, &gate, outgoing_sink.get()},
+      max_ticks_of(config));
   OutputPump pump(loop_log, truth.get(), trace.get(), control, config.loop.period.count());
   std::thread output([&pump] { pump.run(); });
 
   Telemetry telemetry(config.loop.period);
   telemetry.start(MonotonicClock::now());
+  if (dds)
+    dds->start(control.finished);
   platform::RtThread loop = start_loop_thread(
       config, [&runner] { runner.run(); }, rt, required);
   for (const std::string& line : rt.describe()) {
@@ -347,6 +390,8 @@ int run_daemon(const DaemonOptions& options) {
     spdlog::critical("cannot start the loop thread; refusing to start");
     control.finished.store(true);
     output.join();
+    if (dds)
+      dds->join();
     return kExitFailure;
   }
   if (config.mode == RunMode::kRealtime && rt.degraded()) {
@@ -357,10 +402,9 @@ int run_daemon(const DaemonOptions& options) {
     spdlog::info("mode {}: the loop runs SCHED_OTHER; real-time scheduling is for mode realtime",
                  to_string(config.mode));
   }
-  if (config.mode == RunMode::kLockstep) {
+  if (config.mode == RunMode::kLockstep && !dds) {
     spdlog::warn(
-        "mode lockstep: the loop runs one tick per permit and nothing in this build grants "
-        "permits yet (the DDS lock-step protocol comes with the drivers); it will wait at tick 0");
+        "mode lockstep with dds.enabled false: nothing grants ticks, the loop waits at tick 0");
   }
 
   while (!control.running.load(std::memory_order_acquire)) {
@@ -402,6 +446,10 @@ int run_daemon(const DaemonOptions& options) {
       control.stall.store(stall, std::memory_order_release);
       spdlog::warn("SIGUSR2: loop {} (fault injection)", stall ? "held" : "released");
     }
+    if (dds && dds->stop_requested() && !control.stop.load()) {
+      control.stop.store(true, std::memory_order_release);
+      gate.wake();
+    }
     drain_samples();
     const auto now = MonotonicClock::now();
     const std::int64_t ticks = control.ticks.load(std::memory_order_acquire);
@@ -410,6 +458,8 @@ int run_daemon(const DaemonOptions& options) {
       const TelemetrySnapshot t = telemetry.take_interval(ticks * config.loop.period.count(), now);
       spdlog::info("telemetry: {}", t.status_line());
       send(notifier->status(t.status_line()), "STATUS");
+      if (dds)
+        dds->publish_telemetry(t, ticks, ticks * config.loop.period.count(), rt.degraded());
       next_telemetry += config.telemetry.period;
       if (next_telemetry < now)
         next_telemetry = now + config.telemetry.period;
@@ -432,6 +482,8 @@ int run_daemon(const DaemonOptions& options) {
     send(notifier->stopping(), "STOPPING");
   loop.join();
   output.join();
+  if (dds)
+    dds->join();
   drain_samples();
   telemetry.count_dropped(control.samples_dropped.exchange(0));
   const TelemetrySnapshot total = telemetry.total(sim->sim_time_ns(), MonotonicClock::now());
@@ -450,7 +502,8 @@ int run_daemon(const DaemonOptions& options) {
   if (loop_log.dropped() > 0) {
     spdlog::warn("{} loop log event(s) dropped (log queue full)", loop_log.dropped());
   }
-  return pump.failed() || control.failed.load() ? kExitFailure : kExitOk;
+  const bool lockstep_failed = dds && dds->lockstep_failed();
+  return pump.failed() || control.failed.load() || lockstep_failed ? kExitFailure : kExitOk;
 }
 
 }  // namespace lauv::daemon

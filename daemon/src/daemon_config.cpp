@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "lauv/model/vehicle_file.hpp"
@@ -142,6 +143,61 @@ VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& b
   return v;
 }
 
+// A rate that is a whole number of ticks (samples are taken on ticks).
+void check_tick_rate(const YamlSection& s, const char* key, double rate_hz,
+                     platform::Duration period) {
+  const double tick_hz = 1e9 / static_cast<double>(period.count());
+  const double ticks = tick_hz / rate_hz;
+  if (!(rate_hz > 0) || rate_hz > tick_hz || std::abs(ticks - std::round(ticks)) > 1e-9 * ticks) {
+    s.fail(key, "must divide the tick rate (" + std::to_string(tick_hz) +
+                    " Hz) into a whole number of ticks");
+  }
+}
+
+DdsConfig parse_dds(const YamlSection& d, const std::filesystem::path& base_dir,
+                    platform::Duration period) {
+  DdsConfig c;
+  c.enabled = d.boolean_or("enabled", true);
+  const std::int64_t domain = d.integer_or("domain", c.domain);
+  if (domain < 0 || domain > 232)  // the RTPS port mapping allows 0..232
+    d.fail("domain", "must be 0..232");
+  c.domain = static_cast<std::uint32_t>(domain);
+  if (d.has("profile") && !d.text("profile").empty()) {
+    const std::filesystem::path p = d.text("profile");
+    c.profile = p.is_absolute() ? p : base_dir / p;
+    if (!std::filesystem::is_regular_file(c.profile))
+      d.fail("profile", "cannot read the Cyclone DDS profile '" + c.profile.string() + "'");
+  }
+  c.truth_rate_hz = d.number_or("truth_rate_hz", c.truth_rate_hz);
+  check_tick_rate(d, "truth_rate_hz", c.truth_rate_hz, period);
+  c.clock_rate_hz = d.number_or("clock_rate_hz", c.clock_rate_hz);
+  check_tick_rate(d, "clock_rate_hz", c.clock_rate_hz, period);
+  return c;
+}
+
+LockstepConfig parse_lockstep(const YamlSection& l) {
+  LockstepConfig c;
+  if (l.has("controllers")) {
+    c.controllers = l.texts("controllers");
+    std::set<std::string> seen;
+    for (const std::string& name : c.controllers) {
+      if (name.empty() || name.size() > 31)
+        l.fail("controllers", "each name must be 1..31 characters");
+      if (!seen.insert(name).second)
+        l.fail("controllers", "duplicate controller '" + name + "'");
+    }
+  }
+  const double tick = l.number_or("tick_timeout_s", 10.0);
+  if (!(tick > 0 && tick <= 3600))
+    l.fail("tick_timeout_s", "must be > 0 and <= 3600 s");
+  c.tick_timeout = seconds_to_duration(tick);
+  const double start = l.number_or("start_timeout_s", 60.0);
+  if (!(start > 0 && start <= 86400))
+    l.fail("start_timeout_s", "must be > 0 and <= 86400 s");
+  c.start_timeout = seconds_to_duration(start);
+  return c;
+}
+
 }  // namespace
 
 const char* to_string(RunMode mode) noexcept {
@@ -171,7 +227,7 @@ DaemonConfig parse_daemon_config(const std::string& yaml, const std::string& sou
   const YamlSection top =
       YamlSection::parse(yaml, source, {"vehicles"},
                          {"mode", "speed", "duration", "seed", "scenario", "loop", "world",
-                          "environment", "logging", "telemetry"});
+                          "environment", "logging", "telemetry", "dds", "lockstep"});
   DaemonConfig c;
   c.source = source;
   c.mode = *parse_run_mode(top.choice_or("mode", {"realtime", "fast", "lockstep"}, "realtime"));
@@ -244,6 +300,19 @@ DaemonConfig parse_daemon_config(const std::string& yaml, const std::string& sou
       t.fail("period_s", "must be 0.1..3600 s");
     c.telemetry.period = seconds_to_duration(period);
   }
+  if (top.has("dds")) {
+    c.dds = parse_dds(
+        top.section("dds", {}, {"enabled", "domain", "profile", "truth_rate_hz", "clock_rate_hz"}),
+        base_dir, c.loop.period);
+  }
+  if (top.has("lockstep")) {
+    c.lockstep = parse_lockstep(
+        top.section("lockstep", {}, {"controllers", "tick_timeout_s", "start_timeout_s"}));
+  }
+  if (c.mode == RunMode::kLockstep && c.lockstep.controllers.empty() && c.dds.enabled)
+    top.fail(
+        "lockstep",
+        "mode lockstep needs lockstep.controllers: the controllers that acknowledge each tick");
   return c;
 }
 

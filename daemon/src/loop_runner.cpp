@@ -23,6 +23,15 @@ void sleep_briefly() noexcept {
 
 }  // namespace
 
+bool QueueSink::push(const drivers::OutgoingSample& s) noexcept {
+  while (!queue_.try_push(s)) {
+    if (!backpressure_)
+      return false;
+    sched_yield();  // not real-time: the publisher is draining
+  }
+  return true;
+}
+
 LoopRunner::LoopRunner(const DaemonConfig& config, Simulation& sim, LoopControl& control,
                        LoopChannels channels, std::int64_t max_ticks)
     : config_(config),
@@ -51,6 +60,16 @@ void LoopRunner::publish_truth() noexcept {
   }
 }
 
+void LoopRunner::log_driver_events() noexcept {
+  for (int v : sim_.failsafes_engaged())
+    ch_.log->push({LoopLogKind::kFailsafe, sim_.tick(), v, 0});
+  const std::int64_t refused = sim_.samples_refused();
+  if (refused != refused_logged_ && (refused_logged_ == 0 || refused - refused_logged_ >= 1000)) {
+    ch_.log->push({LoopLogKind::kSamplesDropped, sim_.tick(), refused, 0});
+    refused_logged_ = refused;
+  }
+}
+
 void LoopRunner::run_tick(const TickSample& pacing) noexcept {
   if (control_.stall.load(std::memory_order_acquire)) {
     ch_.log->push({LoopLogKind::kStalled, sim_.tick(), 0, 0});
@@ -69,8 +88,9 @@ void LoopRunner::run_tick(const TickSample& pacing) noexcept {
     while (n < external.size() && ch_.commands->try_pop(external[n]))
       ++n;
   }
-  sim_.step({external.data(), n});
+  sim_.step({external.data(), n}, ch_.outgoing);
   publish_truth();
+  log_driver_events();
 
   TickSample s = pacing;
   s.tick = sim_.tick();
@@ -93,6 +113,8 @@ void LoopRunner::run() noexcept {
     timer.emplace(clock, paced > platform::Duration{0} ? paced : platform::Duration{1},
                   platform::OverrunPolicy::kCatchUp);
   }
+  if (ch_.outgoing)
+    sim_.mark_clock(*ch_.outgoing);  // announce tick 0 (lock-step controllers answer it)
   control_.running.store(true, std::memory_order_release);
   platform::ThreadRusage warm{};
   std::int64_t last_overrun_log_tick = -1'000'000;

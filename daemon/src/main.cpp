@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
           ->check(CLI::Range(0.0, 1e9));
   auto* seed = app.add_option("--seed", o.seed.emplace(), "Master seed, overrides the file");
   app.add_option("--scenario", scenario, "Scenario file of timed actuator commands");
+  auto* domain = app.add_option("--domain", o.domain.emplace(), "DDS domain id, overrides the file")
+                     ->check(CLI::Range(0, 232));
+  std::string record;
+  app.add_option("--record", record,
+                 "Record every published and received DDS sample to this MCAP file");
   app.add_option("--trace", trace, "Write the ground-truth trajectory to this CSV file");
   app.add_option("--json-summary", summary, "Write the exit summary to this JSON file");
   app.add_flag("--check-config", o.check_config, "Validate the configuration and exit");
@@ -38,6 +43,9 @@ int main(int argc, char** argv) {
     o.duration.reset();
   if (seed->count() == 0)
     o.seed.reset();
+  if (domain->count() == 0)
+    o.domain.reset();
+  o.record = record;
   if (!scenario.empty())
     o.scenario = scenario;
   o.trace = trace;

@@ -1,5 +1,7 @@
 #include "lauv/daemon/simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace lauv::daemon {
@@ -10,9 +12,44 @@ std::string StateHash::hex() const {
   return buf;
 }
 
+namespace {
+
+// Discards samples: runs without DDS still draw every random number.
+struct NullSink final : drivers::SampleSink {
+  bool push(const drivers::OutgoingSample&) noexcept override { return true; }
+};
+
+lauv_msg_RunModeKind mode_kind(RunMode m) {
+  switch (m) {
+    case RunMode::kRealtime:
+      return lauv_msg_RUN_REALTIME;
+    case RunMode::kFast:
+      return lauv_msg_RUN_FAST;
+    case RunMode::kLockstep:
+      return lauv_msg_RUN_LOCKSTEP;
+  }
+  return lauv_msg_RUN_REALTIME;
+}
+
+std::int64_t ticks_of(double rate_hz, std::int64_t period_ns) {
+  return std::max<std::int64_t>(1, std::llround(1e9 / (rate_hz * static_cast<double>(period_ns))));
+}
+
+}  // namespace
+
 Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
-    : period_ns_(config.loop.period.count()), world_(config.world), scenario_(scenario) {
+    : period_ns_(config.loop.period.count()),
+      truth_ticks_(ticks_of(config.dds.truth_rate_hz, config.loop.period.count())),
+      mode_(mode_kind(config.mode)),
+      world_(config.world),
+      scenario_(scenario) {
+  names_.reserve(config.vehicles.size());
+  actuators_.reserve(config.vehicles.size());
+  failsafes_.reserve(config.vehicles.size());
   for (const VehicleConfig& v : config.vehicles) {
+    names_.push_back(v.name);
+    actuators_.emplace_back(v.actuators, static_cast<int>(actuators_.size()),
+                            names_.back().c_str());
     const model::VehicleId id = world_.add_vehicle(v.name, v.params, v.initial);
     model::ActuatorState a;
     a.rpm = v.initial_rpm;
@@ -37,18 +74,80 @@ void Simulation::apply(const ActuatorCommandEvent& e) {
   ++commands_applied_;
 }
 
-void Simulation::step(std::span<const ActuatorCommandEvent> external) {
-  for (const ActuatorCommandEvent& e : scenario_.due(sim_time_ns()))
+void Simulation::apply_external(const ActuatorCommandEvent& e, std::int64_t now_ns) {
+  if (e.vehicle < 0 || e.vehicle >= world_.vehicle_count())
+    return;
+  model::ActuatorCommand c = world_.command(e.vehicle);
+  actuators_[static_cast<std::size_t>(e.vehicle)].on_command(e, now_ns, c);
+  world_.set_command(e.vehicle, c);
+  ++commands_applied_;
+}
+
+void Simulation::step(std::span<const ActuatorCommandEvent> external, drivers::SampleSink* sink) {
+  const std::int64_t now = sim_time_ns();
+  for (const ActuatorCommandEvent& e : scenario_.due(now))
     apply(e);
   for (const ActuatorCommandEvent& e : external)
-    apply(e);
+    apply_external(e, now);
+  failsafes_.clear();  // keeps its capacity: no allocation
+  for (int v = 0; v < world_.vehicle_count(); ++v) {
+    model::ActuatorCommand c = world_.command(v);
+    if (actuators_[static_cast<std::size_t>(v)].supervise(now, c))
+      failsafes_.push_back(v);
+    world_.set_command(v, c);
+  }
   world_.step();
   if (world_.failed()) {  // the world refused to advance on a non-finite state
     if (failed_tick_ < 0)
       failed_tick_ = world_.tick() + 1;
     return;
   }
+  NullSink discard;
+  sample(sink ? *sink : discard);
   hash_state();
+}
+
+void Simulation::sample(drivers::SampleSink& sink) {
+  const std::int64_t tick = world_.tick();
+  const std::int64_t t = sim_time_ns();
+  for (int v = 0; v < world_.vehicle_count(); ++v) {
+    const auto i = static_cast<std::size_t>(v);
+    samples_refused_ +=
+        actuators_[i].sample(tick, t, world_.actuator_state(v), world_.command(v), sink);
+    if (tick % truth_ticks_ == 0) {
+      drivers::OutgoingSample s;
+      s.stream = drivers::StreamId::kGroundTruth;
+      s.vehicle = v;
+      s.release_ns = t;
+      lauv_msg_GroundTruth& m = s.msg.truth;
+      drivers::fill_header(m.header, names_[i].c_str(), t);
+      const TruthSample truth_now = truth(v);
+      for (int k = 0; k < 3; ++k) {
+        m.position[k] = truth_now.eta[k];
+        m.attitude[k] = truth_now.eta[k + 3];
+        m.current[k] = world_.environment().current_ned()(k);
+      }
+      for (int k = 0; k < 6; ++k)
+        m.velocity[k] = truth_now.nu[k];
+      m.rpm = truth_now.rpm;
+      for (int k = 0; k < model::kFinCount; ++k)
+        m.fin_angle[k] = truth_now.fins[k];
+      samples_refused_ += sink.push(s) ? 0 : 1;
+    }
+  }
+  mark_clock(sink);
+}
+
+void Simulation::mark_clock(drivers::SampleSink& sink) {
+  drivers::OutgoingSample s;
+  s.stream = drivers::StreamId::kClock;
+  s.release_ns = sim_time_ns();
+  lauv_msg_SimClock& m = s.msg.clock;
+  drivers::fill_header(m.header, "", sim_time_ns());
+  m.tick = world_.tick();
+  m.period_ns = period_ns_;
+  m.mode = mode_;
+  samples_refused_ += sink.push(s) ? 0 : 1;
 }
 
 void Simulation::hash_state() {

@@ -308,6 +308,19 @@ std::string YamlSection::text_or(const char* key, const std::string& fallback) c
   return has(key) ? text(key) : fallback;
 }
 
+std::vector<std::string> YamlSection::texts(const char* key) const {
+  const Entry& e = get(key);
+  if (!e.value.IsSequence())
+    fail(key, "expected a sequence of text values, got " + describe(e.value));
+  std::vector<std::string> out;
+  for (const YAML::Node& item : e.value) {
+    if (!item.IsScalar())
+      fail(key, "expected a sequence of text values, got an item that is " + describe(item));
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
 std::string YamlSection::choice(const char* key, std::initializer_list<const char*> choices) const {
   const std::string value = text(key);
   for (const char* c : choices) {

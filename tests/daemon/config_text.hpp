@@ -61,10 +61,18 @@ inline int line_of(const std::string& text, const std::string& needle) {
   return line;
 }
 
-/// config/lauvsimd.yaml with the absolute vehicle file.
+/// config/lauvsimd.yaml with the absolute vehicle file and DDS off (tests
+/// that use DDS turn it on with their own domain: with_dds()).
 inline std::string default_config_text() {
-  return replace_once(read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml"),
-                      "vehicle_file: vehicles/lauv.yaml", "vehicle_file: " + kVehicleFile);
+  const std::string text =
+      replace_once(read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml"),
+                   "vehicle_file: vehicles/lauv.yaml", "vehicle_file: " + kVehicleFile);
+  return set_key(text, "  enabled:", "false");
+}
+
+/// DDS on, in `domain` (each test its own, design.md), loopback profile.
+inline std::string with_dds(const std::string& text, int domain) {
+  return set_key(set_key(text, "  enabled:", "true"), "  domain:", std::to_string(domain));
 }
 
 /// The default for runs of the binary: mode fast, STATUS/telemetry every 0.1 s.

@@ -7,6 +7,10 @@
 //   lauvsim-loop       the real-time loop (LoopRunner): Simulation::step()
 //   lauvsim-output     drains the loop's log events into spdlog and the ground
 //                      truth into the trace file
+//   DDS publisher      driver samples, ground truth and the sim clock to DDS at
+//                      their release times (SamplePublisher)
+//   DDS receiver       commands (checked) to the loop, lock-step acknowledgements
+//                      (CommandReceiver); plus the recorder's thread with --record
 // Signals: SIGTERM/SIGINT stop at a tick boundary, flush and exit 0; SIGUSR1
 // logs the statistics so far; SIGUSR2 holds or releases the loop (fault
 // injection, to test the watchdog).
@@ -35,8 +39,10 @@ struct DaemonOptions {
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
   std::optional<std::filesystem::path> scenario;
-  std::filesystem::path trace;         // empty: none
-  std::filesystem::path json_summary;  // empty: none
+  std::optional<std::uint32_t> domain;  // DDS domain id
+  std::filesystem::path record;         // MCAP recording; empty: none
+  std::filesystem::path trace;          // empty: none
+  std::filesystem::path json_summary;   // empty: none
   bool check_config = false;
 };
 

@@ -1,9 +1,9 @@
 // The daemon's configuration file (YAML): the vehicles and their initial
 // states, the environment, the loop's timing and scheduling, the run mode, the
-// seed, logging and telemetry. config/lauvsimd.yaml is the working default for
-// one LAUV, with every key commented. Loading is all-or-nothing: any problem is
-// a model::ConfigFileError naming the file, the line and the key, and the
-// daemon exits 78 (EX_CONFIG) without starting anything.
+// seed, logging, telemetry, the DDS domain and the lock-step controllers. config/lauvsimd.yaml is
+// the working default for one LAUV, with every key commented. Loading is all-or-nothing: any
+// problem is a model::ConfigFileError naming the file, the line and the key, and the daemon exits
+// 78 (EX_CONFIG) without starting anything.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lauv/drivers/actuator_drivers.hpp"
 #include "lauv/drivers/geodetic.hpp"
 #include "lauv/model/vehicle_params.hpp"
 #include "lauv/model/world.hpp"
@@ -46,6 +47,7 @@ struct VehicleConfig {
   model::VehicleState initial;         // at the CB
   double initial_rpm = 0.0;
   GeodeticOrigin origin;
+  drivers::ActuatorDriverConfig actuators;  // failsafe timeouts, feedback rates
 };
 
 struct LoopConfig {
@@ -72,6 +74,23 @@ struct TelemetryConfig {
   platform::Duration period = std::chrono::seconds(1);
 };
 
+/// The DDS side: which domain and Cyclone profile, and the rates of the
+/// simulator's own topics (device rates are in each vehicle's device file).
+struct DdsConfig {
+  bool enabled = true;
+  std::uint32_t domain = 73;      // this project's default: not 0, which other DDS users share
+  std::filesystem::path profile;  // Cyclone XML; empty: built-in loopback (lo, no multicast)
+  double truth_rate_hz = 10.0;    // ground truth, per vehicle (must divide the tick rate)
+  double clock_rate_hz = 10.0;    // sim clock outside lock-step (every tick in lock-step)
+};
+
+/// Lock-step mode: the controllers that must acknowledge every tick.
+struct LockstepConfig {
+  std::vector<std::string> controllers;                         // names in their acknowledgements
+  platform::Duration tick_timeout = std::chrono::seconds(10);   // per tick
+  platform::Duration start_timeout = std::chrono::seconds(60);  // for tick 0 (controllers start)
+};
+
 struct DaemonConfig {
   std::string source;  // the file it came from
   RunMode mode = RunMode::kRealtime;
@@ -84,6 +103,8 @@ struct DaemonConfig {
   std::filesystem::path scenario;  // empty: none
   LoggingConfig logging;
   TelemetryConfig telemetry;
+  DdsConfig dds;
+  LockstepConfig lockstep;
 };
 
 /// Loads and validates the file (and every vehicle file it names). Throws

@@ -16,6 +16,8 @@ enum class LoopLogKind : std::uint8_t {
   kStalled,         // a = tick: fault injection held the loop
   kResumed,         // a = tick
   kNonFiniteState,  // a = tick: the physics produced NaN/inf; the loop stopped
+  kFailsafe,        // a = tick, b = vehicle: its actuator commands stopped, failsafe engaged
+  kSamplesDropped,  // a = tick, b = driver samples dropped so far (publisher queue full)
 };
 
 struct LoopLogEvent {

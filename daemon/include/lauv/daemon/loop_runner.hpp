@@ -20,6 +20,21 @@
 
 namespace lauv::daemon {
 
+/// The loop's end of the queue to the DDS publisher. In realtime mode a full
+/// queue refuses the sample (the loop never waits; the caller counts it); in
+/// fast and lock-step modes the loop waits for room instead, losing nothing
+/// (the publisher drains until the loop has finished, so the wait ends).
+class QueueSink final : public drivers::SampleSink {
+ public:
+  QueueSink(platform::SpscQueue<drivers::OutgoingSample>& queue, bool backpressure)
+      : queue_(queue), backpressure_(backpressure) {}
+  bool push(const drivers::OutgoingSample& s) noexcept override;
+
+ private:
+  platform::SpscQueue<drivers::OutgoingSample>& queue_;
+  bool backpressure_;
+};
+
 /// What the loop and the other threads share: flags and counters only.
 struct LoopControl {
   std::atomic<bool> stop{false};     // finish at the next tick boundary
@@ -41,6 +56,7 @@ struct LoopChannels {
   platform::SpscQueue<ActuatorCommandEvent>* commands = nullptr;  // null: none from outside
   LoopLog* log = nullptr;                                         // required
   LockstepGate* gate = nullptr;                                   // lockstep mode
+  drivers::SampleSink* outgoing = nullptr;  // driver samples for DDS; null: discarded
 };
 
 class LoopRunner {
@@ -54,6 +70,7 @@ class LoopRunner {
  private:
   void run_tick(const TickSample& pacing) noexcept;
   void publish_truth() noexcept;
+  void log_driver_events() noexcept;
 
   const DaemonConfig& config_;
   Simulation& sim_;
@@ -61,6 +78,7 @@ class LoopRunner {
   LoopChannels ch_;
   std::int64_t max_ticks_;
   bool backpressure_;  // fast/lockstep: wait for the trace writer instead of dropping
+  std::int64_t refused_logged_ = 0;
 };
 
 }  // namespace lauv::daemon

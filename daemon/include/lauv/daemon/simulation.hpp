@@ -1,9 +1,11 @@
 // The daemon's step (design.md): one call advances every vehicle by one tick,
 // always in the same order:
 //   1. the actuator commands whose sim time has come: scenario first (time,
-//      then file order), then those from outside (arrival order);
+//      then file order), then those from the network through the actuator
+//      drivers (arrival order), then each driver's failsafe;
 //   2–3. actuator dynamics, hydrodynamic wrenches and one ODE step (model::World);
-//   4–5. sensor drivers sample and queue their outputs (the DDS drivers issue);
+//   4–5. sensor and actuator drivers sample and queue their outputs with
+//      their release time, then ground truth and the end-of-tick clock mark;
 //   6. the state of the tick is folded into the state hash.
 // The run mode only decides when step() is called. Sim time is tick × period
 // in integer nanoseconds, never read from a clock. No allocation in step().
@@ -38,9 +40,16 @@ class Simulation {
   /// Builds the world from the configuration. `scenario` must outlive this.
   Simulation(const DaemonConfig& config, const Scenario& scenario);
 
-  /// Advances one tick; `external` commands are applied in step 1 after the
-  /// scenario's (their sim_time_ns is not consulted: they are due now).
-  void step(std::span<const ActuatorCommandEvent> external = {});
+  /// Advances one tick; `external` commands (checked by the actuator drivers'
+  /// command check) are applied in step 1 after the scenario's: they arrived
+  /// before this tick boundary, so they are due. Samples go to `sink`
+  /// (null: sampled and discarded, which keeps the random streams the same).
+  void step(std::span<const ActuatorCommandEvent> external = {},
+            drivers::SampleSink* sink = nullptr);
+
+  /// Queues the clock mark of the current tick (the loop does so once before
+  /// the first step, so that tick 0 is announced).
+  void mark_clock(drivers::SampleSink& sink);
 
   std::int64_t tick() const { return world_.tick(); }
   std::int64_t sim_time_ns() const { return world_.tick() * period_ns_; }
@@ -54,17 +63,32 @@ class Simulation {
   std::int64_t failed_tick() const { return failed_tick_; }
   /// Commands applied so far (scenario and external).
   std::int64_t commands_applied() const { return commands_applied_; }
+  /// Vehicles whose actuator failsafe engaged in the last step.
+  std::span<const int> failsafes_engaged() const { return failsafes_; }
+  /// Samples the sink refused so far (its queue was full).
+  std::int64_t samples_refused() const { return samples_refused_; }
+  const drivers::ActuatorDrivers& actuators(int vehicle) const {
+    return actuators_[static_cast<std::size_t>(vehicle)];
+  }
 
   /// The ground truth of `vehicle` now.
   TruthSample truth(int vehicle) const;
 
  private:
   void apply(const ActuatorCommandEvent& e);
+  void apply_external(const ActuatorCommandEvent& e, std::int64_t now_ns);
+  void sample(drivers::SampleSink& sink);
   void hash_state();
 
   std::int64_t period_ns_;
+  std::int64_t truth_ticks_;
+  lauv_msg_RunModeKind mode_;
   model::World world_;
   ScenarioPlayer scenario_;
+  std::vector<std::string> names_;  // stable storage for the drivers' headers
+  std::vector<drivers::ActuatorDrivers> actuators_;
+  std::vector<int> failsafes_;  // capacity: every vehicle, reserved at construction
+  std::int64_t samples_refused_ = 0;
   StateHash hash_;
   std::int64_t commands_applied_ = 0;
   std::int64_t failed_tick_ = -1;

@@ -66,6 +66,8 @@ class YamlSection {
   bool boolean_or(const char* key, bool fallback) const;
   std::string text(const char* key) const;
   std::string text_or(const char* key, const std::string& fallback) const;
+  /// A sequence of text values ([a, b] or - items).
+  std::vector<std::string> texts(const char* key) const;
   /// One of `choices`; anything else is an error that lists them.
   std::string choice(const char* key, std::initializer_list<const char*> choices) const;
   std::string choice_or(const char* key, std::initializer_list<const char*> choices,

@@ -1,0 +1,66 @@
+// The receiving thread of the daemon's DDS side: the thruster and fin
+// commands of every vehicle, checked by the actuator drivers' command check
+// (drivers/command_check.hpp) and handed to the loop through its SPSC queue,
+// and, in lock-step mode, the controllers' acknowledgements, from which it
+// grants the loop its next tick. A rejected command is counted and logged
+// without flooding: the first of each kind at once, then a summary at most
+// every few seconds. A controller late beyond the lock-step timeout stops the
+// run with a report of who is late.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lauv/daemon/command_counters.hpp"
+#include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/lockstep_coordinator.hpp"
+#include "lauv/daemon/lockstep_gate.hpp"
+#include "lauv/dds/endpoint.hpp"
+#include "lauv/drivers/actuator_command_event.hpp"
+#include "lauv/platform/spsc_queue.hpp"
+
+namespace lauv::daemon {
+
+class CommandReceiver {
+ public:
+  /// Creates the readers (throws dds::DdsError). `gate` is used in lock-step
+  /// mode only; `counters` has one entry per vehicle.
+  CommandReceiver(const dds::Participant& participant, const DaemonConfig& config,
+                  platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
+                  CommandCounters* counters, LockstepGate* gate);
+  ~CommandReceiver();
+
+  /// Thread body, until stop() (or a lock-step timeout).
+  void run();
+  /// Any thread.
+  void stop();
+  /// True if a controller missed the lock-step timeout (the run stopped).
+  bool lockstep_failed() const noexcept { return lockstep_failed_.load(); }
+  /// Set when the run must stop (a lock-step failure); the supervisor polls it.
+  bool stop_requested() const noexcept { return lockstep_failed_.load(); }
+
+ private:
+  struct VehicleReaders;
+  class RejectionLog;
+  void take_commands(platform::MonotonicTime now);
+  void take_acks(platform::MonotonicTime now);
+  void supervise_lockstep(platform::MonotonicTime now);
+  void queue(const drivers::ActuatorCommandEvent& e, std::size_t vehicle);
+
+  const DaemonConfig& config_;
+  platform::SpscQueue<drivers::ActuatorCommandEvent>& commands_;
+  CommandCounters* counters_;
+  LockstepGate* gate_;
+  std::vector<std::unique_ptr<VehicleReaders>> readers_;
+  dds::Reader<lauv_msg_LockstepAck> acks_;
+  dds::WaitSet waitset_;
+  std::unique_ptr<LockstepCoordinator> lockstep_;
+  std::unique_ptr<RejectionLog> rejections_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> lockstep_failed_{false};
+  platform::MonotonicTime next_wait_report_{};
+};
+
+}  // namespace lauv::daemon

@@ -1,0 +1,75 @@
+// The publisher thread: takes the drivers' samples from the loop's SPSC queue
+// and writes each to its DDS topic when its release time has come, so that a
+// subscriber sees the device's modelled latency. Sim time maps to the wall
+// clock through the end-of-tick clock marks: a sample due by the mark of tick
+// k is written when that mark arrives (before the clock of tick k, which is
+// what lock-step controllers wait for); in realtime mode a sample due between
+// two marks is written at the mark's wall time plus its offset. Fast and
+// lock-step runs write at the marks only: their sim time has no wall clock.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "lauv/daemon/command_counters.hpp"
+#include "lauv/daemon/daemon_config.hpp"
+#include "lauv/dds/endpoint.hpp"
+#include "lauv/drivers/outgoing_sample.hpp"
+#include "lauv/platform/spsc_queue.hpp"
+
+namespace lauv::daemon {
+
+struct PublisherStats {
+  std::array<std::uint64_t, drivers::kStreamCount> written{};
+  std::uint64_t write_errors = 0;
+  std::int64_t max_backlog = 0;  // samples waiting for their release time, at most
+};
+
+class SamplePublisher {
+ public:
+  /// Creates every writer (throws dds::DdsError). `counters` has one entry per vehicle.
+  SamplePublisher(const dds::Participant& participant, const DaemonConfig& config,
+                  platform::SpscQueue<drivers::OutgoingSample>& queue,
+                  const CommandCounters* counters);
+  ~SamplePublisher();
+
+  /// Thread body: runs until `finished` is set and the queue is drained; then
+  /// writes what is still pending.
+  void run(const std::atomic<bool>& finished);
+  /// The tick of the last clock written (−1 before), any thread.
+  std::int64_t last_clock_tick() const noexcept {
+    return last_clock_tick_.load(std::memory_order_acquire);
+  }
+  /// After run() has returned.
+  const PublisherStats& stats() const noexcept { return stats_; }
+
+ private:
+  struct VehicleWriters;
+  struct Pending {
+    drivers::OutgoingSample sample;
+    std::uint64_t order;  // arrival order: equal release times keep it
+  };
+  void on_clock_mark(const drivers::OutgoingSample& mark, platform::MonotonicTime now);
+  void write(drivers::OutgoingSample& s);
+  void release_until(std::int64_t sim_ns);
+  std::int64_t next_release() const;
+
+  const DaemonConfig& config_;
+  platform::SpscQueue<drivers::OutgoingSample>& queue_;
+  const CommandCounters* counters_;
+  std::vector<std::unique_ptr<VehicleWriters>> writers_;
+  dds::Writer<lauv_msg_SimClock> clock_;
+  std::vector<Pending> heap_;  // min-heap on (release_ns, order)
+  std::uint64_t order_ = 0;
+  std::int64_t clock_ticks_;
+  bool paced_;
+  std::int64_t horizon_ns_ = -1;  // sim time of the last clock mark
+  platform::MonotonicTime horizon_wall_{};
+  std::atomic<std::int64_t> last_clock_tick_{-1};
+  PublisherStats stats_;
+};
+
+}  // namespace lauv::daemon

@@ -1,0 +1,227 @@
+#include "lauv/daemon/command_receiver.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/command_check.hpp"
+
+namespace lauv::daemon {
+namespace {
+
+using drivers::Rejection;
+
+constexpr auto kWait = std::chrono::milliseconds(20);
+constexpr auto kRejectionSummary = std::chrono::seconds(5);
+constexpr auto kWaitReport = std::chrono::seconds(5);
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v)
+    s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+}  // namespace
+
+struct CommandReceiver::VehicleReaders {
+  VehicleReaders(const dds::Participant& p, const VehicleConfig& v)
+      : name(v.name),
+        limits{1.0, v.params.fins.max_angle},
+        thruster(p, dds::vehicle_topic(v.name, dds::topic::kThrusterCommand),
+                 dds::StreamKind::kCommand),
+        fins(p, dds::vehicle_topic(v.name, dds::topic::kFinCommand), dds::StreamKind::kCommand) {}
+  std::string name;
+  drivers::CommandLimits limits;
+  dds::Reader<lauv_msg_ThrusterCommand> thruster;
+  dds::Reader<lauv_msg_FinCommand> fins;
+};
+
+// First rejection of each (topic, reason) logged at once with its value, then
+// at most one summary per interval: a controller gone mad cannot flood the log.
+class CommandReceiver::RejectionLog {
+ public:
+  void reject(const std::string& topic, Rejection why, const std::string& detail,
+              platform::MonotonicTime now) {
+    Entry& e = entries_[{topic, static_cast<int>(why)}];
+    ++e.total;
+    if (e.total == 1) {
+      spdlog::warn(
+          "{}: command rejected, {} ({}); rejections of this kind are summarised every "
+          "{} s",
+          topic, drivers::to_string(why), detail, kRejectionSummary.count());
+      e.last_report = now;
+      e.reported = 1;
+      return;
+    }
+    flush_one(topic, why, e, now);
+  }
+  void flush(platform::MonotonicTime now) {
+    for (auto& [key, e] : entries_)
+      flush_one(key.first, static_cast<Rejection>(key.second), e, now);
+  }
+
+ private:
+  struct Entry {
+    std::uint64_t total = 0, reported = 0;
+    platform::MonotonicTime last_report{};
+  };
+  void flush_one(const std::string& topic, Rejection why, Entry& e, platform::MonotonicTime now) {
+    if (e.total == e.reported || now - e.last_report < kRejectionSummary)
+      return;
+    spdlog::warn("{}: {} more command(s) rejected as {} in the last {} s ({} in all)", topic,
+                 e.total - e.reported, drivers::to_string(why), kRejectionSummary.count(), e.total);
+    e.reported = e.total;
+    e.last_report = now;
+  }
+  std::map<std::pair<std::string, int>, Entry> entries_;
+};
+
+CommandReceiver::CommandReceiver(const dds::Participant& participant, const DaemonConfig& config,
+                                 platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
+                                 CommandCounters* counters, LockstepGate* gate)
+    : config_(config),
+      commands_(commands),
+      counters_(counters),
+      gate_(gate),
+      acks_(participant, dds::topic::kLockstepAck, dds::StreamKind::kProtocol),
+      waitset_(participant),
+      rejections_(std::make_unique<RejectionLog>()) {
+  for (const VehicleConfig& v : config.vehicles) {
+    readers_.push_back(std::make_unique<VehicleReaders>(participant, v));
+    waitset_.attach(readers_.back()->thruster.handle());
+    waitset_.attach(readers_.back()->fins.handle());
+  }
+  waitset_.attach(acks_.handle());
+  if (config.mode == RunMode::kLockstep) {
+    lockstep_ = std::make_unique<LockstepCoordinator>(
+        config.lockstep.controllers, config.lockstep.tick_timeout, config.lockstep.start_timeout);
+  }
+}
+
+CommandReceiver::~CommandReceiver() = default;
+
+void CommandReceiver::stop() {
+  stop_.store(true);
+  waitset_.wake();
+}
+
+void CommandReceiver::queue(const drivers::ActuatorCommandEvent& e, std::size_t vehicle) {
+  if (!commands_.try_push(e)) {
+    // The loop takes up to 64 per tick from a queue of 1024: only a flood
+    // gets here. Counted and logged, never silently lost.
+    const auto n = counters_[vehicle].dropped.fetch_add(1) + 1;
+    if (n == 1 || n % 1000 == 0)
+      spdlog::error("{}: the loop's command queue is full: {} command(s) dropped",
+                    config_.vehicles[vehicle].name, n);
+  }
+}
+
+void CommandReceiver::take_commands(platform::MonotonicTime now) {
+  for (std::size_t v = 0; v < readers_.size(); ++v) {
+    VehicleReaders& r = *readers_[v];
+    CommandCounters& c = counters_[v];
+    lauv_msg_ThrusterCommand t[16];
+    for (int n; (n = r.thruster.take(t)) > 0;) {
+      for (int i = 0; i < n; ++i) {
+        const auto checked = drivers::check_command(t[i], r.name, static_cast<int>(v), r.limits);
+        if (lockstep_)
+          lockstep_->on_command(r.name, true, t[i].header.seq);
+        if (checked.rejection == Rejection::kNone) {
+          c.thruster_accepted.fetch_add(1, std::memory_order_relaxed);
+          queue(checked.event, v);
+        } else {
+          c.thruster_rejected.fetch_add(1, std::memory_order_relaxed);
+          rejections_->reject(r.thruster.topic(), checked.rejection,
+                              fmt::format("command {}", t[i].command), now);
+        }
+      }
+    }
+    lauv_msg_FinCommand f[16];
+    for (int n; (n = r.fins.take(f)) > 0;) {
+      for (int i = 0; i < n; ++i) {
+        const auto checked = drivers::check_command(f[i], r.name, static_cast<int>(v), r.limits);
+        if (lockstep_)
+          lockstep_->on_command(r.name, false, f[i].header.seq);
+        if (checked.rejection == Rejection::kNone) {
+          c.fin_accepted.fetch_add(1, std::memory_order_relaxed);
+          queue(checked.event, v);
+        } else {
+          c.fin_rejected.fetch_add(1, std::memory_order_relaxed);
+          rejections_->reject(
+              r.fins.topic(), checked.rejection,
+              fmt::format("angles [{}, {}, {}, {}] rad, limit {:.4f}", f[i].angle[0], f[i].angle[1],
+                          f[i].angle[2], f[i].angle[3], r.limits.fin_angle),
+              now);
+        }
+      }
+    }
+  }
+}
+
+void CommandReceiver::take_acks(platform::MonotonicTime now) {
+  lauv_msg_LockstepAck a[16];
+  for (int n; (n = acks_.take(a)) > 0;) {
+    for (int i = 0; i < n; ++i) {
+      if (!lockstep_)
+        continue;  // not a lock-step run: acknowledgements mean nothing here
+      const AckResult r = lockstep_->on_ack(a[i]);
+      const std::string who(a[i].controller, strnlen(a[i].controller, sizeof a[i].controller));
+      if (r == AckResult::kUnknownController) {
+        rejections_->reject(dds::topic::kLockstepAck, Rejection::kWrongVehicle,
+                            "controller '" + who + "' is not in lockstep.controllers", now);
+      } else if (r == AckResult::kFromTheFuture) {
+        spdlog::error("lock-step: {} acknowledged tick {} before it was published (awaited {})",
+                      who, a[i].tick, lockstep_->awaited());
+      }
+    }
+  }
+}
+
+void CommandReceiver::supervise_lockstep(platform::MonotonicTime now) {
+  while (lockstep_->try_advance(now))
+    gate_->grant(1);
+  const std::vector<std::string> late = lockstep_->overdue(now);
+  if (!late.empty()) {
+    spdlog::critical(
+        "lock-step: tick {} not acknowledged within {:.1f} s by: {}; stopping the run (a run "
+        "that went on without them would not be the reproducible one)",
+        lockstep_->awaited(), std::chrono::duration<double>(lockstep_->timeout()).count(),
+        join(late));
+    lockstep_failed_.store(true);
+    return;
+  }
+  if (now >= next_wait_report_ && lockstep_->awaited() == 0) {
+    const std::vector<std::string> missing = lockstep_->missing();
+    if (!missing.empty() && next_wait_report_ != platform::MonotonicTime{})
+      spdlog::info("lock-step: waiting at tick 0 for {}", join(missing));
+    next_wait_report_ = now + kWaitReport;
+  }
+}
+
+void CommandReceiver::run() {
+  if (lockstep_) {
+    lockstep_->start(platform::MonotonicClock::now());
+    spdlog::info(
+        "lock-step: waiting for {} to acknowledge each tick (timeout {:.1f} s, {:.1f} s "
+        "for tick 0)",
+        join(config_.lockstep.controllers),
+        std::chrono::duration<double>(config_.lockstep.tick_timeout).count(),
+        std::chrono::duration<double>(config_.lockstep.start_timeout).count());
+  }
+  while (!stop_.load() && !lockstep_failed_.load()) {
+    waitset_.wait(kWait);
+    const auto now = platform::MonotonicClock::now();
+    take_commands(now);  // before the acknowledgements that may name them
+    take_acks(now);
+    if (lockstep_)
+      supervise_lockstep(now);
+    rejections_->flush(now);
+  }
+  rejections_->flush(platform::MonotonicClock::now() + kRejectionSummary);
+}
+
+}  // namespace lauv::daemon

@@ -1,0 +1,91 @@
+#include "lauv/daemon/dds_interface.hpp"
+
+#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/outgoing_sample.hpp"
+
+namespace lauv::daemon {
+namespace {
+
+dds::DomainConfig domain_of(const DaemonConfig& c) {
+  dds::DomainConfig d;
+  d.domain_id = c.dds.domain;
+  d.profile = c.dds.profile;
+  return d;
+}
+
+}  // namespace
+
+DdsInterface::DdsInterface(const DaemonConfig& config,
+                           platform::SpscQueue<drivers::OutgoingSample>& outgoing,
+                           platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
+                           LockstepGate* gate)
+    : config_(config),
+      participant_(domain_of(config)),
+      counters_(std::make_unique<CommandCounters[]>(config.vehicles.size())),
+      publisher_(participant_, config, outgoing, counters_.get()),
+      receiver_(participant_, config, commands, counters_.get(), gate),
+      telemetry_(participant_, dds::topic::kTelemetry, dds::StreamKind::kLatched) {}
+
+DdsInterface::~DdsInterface() {
+  receiver_.stop();
+  if (receiver_thread_.joinable())
+    receiver_thread_.join();
+  if (publisher_thread_.joinable())
+    publisher_thread_.join();  // only if start() was called: finished is then set by the caller
+}
+
+void DdsInterface::start(const std::atomic<bool>& loop_finished) {
+  publisher_thread_ = std::thread([this, &loop_finished] { publisher_.run(loop_finished); });
+  receiver_thread_ = std::thread([this] { receiver_.run(); });
+}
+
+void DdsInterface::join() {
+  if (publisher_thread_.joinable())
+    publisher_thread_.join();
+  receiver_.stop();
+  if (receiver_thread_.joinable())
+    receiver_thread_.join();
+}
+
+void DdsInterface::publish_telemetry(const TelemetrySnapshot& t, std::int64_t ticks,
+                                     std::int64_t sim_time_ns, bool degraded) {
+  lauv_msg_DaemonTelemetry m{};
+  drivers::fill_header(m.header, "", sim_time_ns);
+  m.ticks = ticks;
+  m.wakeup_p50 = t.wakeup.p50;
+  m.wakeup_p99 = t.wakeup.p99;
+  m.wakeup_max = t.wakeup.max;
+  m.exec_p50 = t.exec.p50;
+  m.exec_p99 = t.exec.p99;
+  m.exec_max = t.exec.max;
+  m.cpu_load_pct = t.cpu_load_pct;
+  m.deadline_misses = total_misses_ += t.deadline_misses;
+  m.overruns = total_overruns_ += t.overruns;
+  m.real_time_factor = t.real_time_factor;
+  m.commands_rejected = commands_rejected();
+  m.degraded = degraded;
+  telemetry_.write(m);
+}
+
+std::uint64_t DdsInterface::commands_rejected() const noexcept {
+  std::uint64_t n = 0;
+  for (std::size_t v = 0; v < config_.vehicles.size(); ++v)
+    n += counters_[v].thruster_rejected.load() + counters_[v].fin_rejected.load();
+  return n;
+}
+
+std::uint64_t DdsInterface::commands_accepted() const noexcept {
+  std::uint64_t n = 0;
+  for (std::size_t v = 0; v < config_.vehicles.size(); ++v)
+    n += counters_[v].thruster_accepted.load() + counters_[v].fin_accepted.load();
+  return n;
+}
+
+std::uint64_t DdsInterface::commands_dropped() const noexcept {
+  std::uint64_t n = 0;
+  for (std::size_t v = 0; v < config_.vehicles.size(); ++v)
+    n += counters_[v].dropped.load();
+  return n;
+}
+
+}  // namespace lauv::daemon
