@@ -1,5 +1,6 @@
 #include "lauv/drivers/geodetic.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -37,9 +38,10 @@ GeodeticPosition ecef_to_geodetic(const model::Vector3& ecef) noexcept {
   const double k = s + 1.0 + 1.0 / s;
   const double pp = f / (3.0 * k * k * g * g);
   const double q = std::sqrt(1.0 + 2.0 * kE2 * kE2 * pp);
-  const double r0 = -pp * kE2 * p / (1.0 + q) +
-                    std::sqrt(0.5 * kA * kA * (1.0 + 1.0 / q) -
-                              pp * (1.0 - kE2) * z2 / (q * (1.0 + q)) - 0.5 * pp * p2);
+  // On the polar axis the radicand is 0 and rounding can make it negative.
+  const double radicand =
+      0.5 * kA * kA * (1.0 + 1.0 / q) - pp * (1.0 - kE2) * z2 / (q * (1.0 + q)) - 0.5 * pp * p2;
+  const double r0 = -pp * kE2 * p / (1.0 + q) + std::sqrt(std::max(radicand, 0.0));
   const double t = p - kE2 * r0;
   const double u = std::sqrt(t * t + z2);
   const double v = std::sqrt(t * t + (1.0 - kE2) * z2);
