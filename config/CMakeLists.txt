@@ -2,6 +2,7 @@
 # example scenarios, installed as
 #   <sysconfdir>/lauvsim/lauvsimd.yaml       (/etc/lauvsim/ for the prefix /usr)
 #   <sysconfdir>/lauvsim/vehicles/lauv.yaml  (lauvsimd.yaml names it relative to itself)
+#   <sysconfdir>/lauvsim/devices/lauv.yaml   (the LAUV's sensor and actuator driver profiles)
 #   <datadir>/lauvsim/scenarios/*.yaml       (/usr/share/lauvsim/scenarios/)
 include(${PROJECT_SOURCE_DIR}/cmake/lauv_install_dirs.cmake)
 
@@ -12,5 +13,7 @@ lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsimd.yaml
   "scenario: scenarios/" "scenario: ${CMAKE_INSTALL_FULL_DATADIR}/lauvsim/scenarios/")
 install(DIRECTORY vehicles/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/vehicles
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY devices/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/devices
+  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml" PATTERN "*.hist")
 install(DIRECTORY scenarios/ DESTINATION ${LAUV_INSTALL_SCENARIODIR}
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")

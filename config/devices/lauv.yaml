@@ -1,0 +1,159 @@
+# LAUV device file: the simulated sensors of one vehicle and the timing of its actuator
+# drivers. lauvsimd reads it per vehicle (`devices: devices/lauv.yaml` in lauvsimd.yaml).
+#
+# A sensor whose section is absent is not simulated. Inside a section only `timing` (and
+# `beacons` for lbl) is required: an absent noise key is 0 (no such error term), any other
+# absent key takes the built-in default listed in docs/drivers.md. Unknown keys, wrong types,
+# negative sigmas, probabilities outside [0, 1] and rates that are not a whole number of loop
+# ticks are refused with the file, line and key.
+#
+# Where each number comes from: docs/drivers.md ("typical datasheet value for this class"
+# where no exact datasheet figure is cited). SI units; angles in rad, angular rates in rad/s.
+#
+# Every sensor has:
+#   timing:
+#     rate_hz | period_s    output rate, or its period (exactly one); must be a whole number
+#                           of loop ticks (at 100 Hz: 100, 50, 25, 20, 10, 5, 4, 2, 1, 0.5 Hz ...)
+#     phase_ticks           first sample at this tick, then every period (spreads the load)
+#     latency_s             constant part of the latency (sampling to hand-over)
+#     jitter                none | normal | uniform | exponential | histogram
+#     jitter_s              normal: sigma (total latency truncated at 0); uniform: width
+#                           [0, width); exponential: mean
+#     histogram             for jitter: histogram: a file `latency_us count...` (cyclictest -h
+#                           output), relative to this file; added to latency_s
+#     dropout               probability that a sample is lost (nothing is published)
+#   noise channels, each with (all default 0):
+#     white_sigma           sigma of the white noise of each sample
+#     bias                  constant bias (mean of the turn-on bias)
+#     bias_sigma            sigma of the turn-on bias, drawn once per run
+#     bias_walk_sigma       bias random walk, unit per sqrt(s)
+#     scale_factor          scale factor error s: output (1 + s) x
+#     quantisation          output resolution (0: none)
+
+imu:                          # MicroStrain 3DM-GX4/GX5-25 class AHRS, at the CB, body axes
+  timing:
+    rate_hz: 50               # the LAUV's AHRS output rate
+    phase_ticks: 0
+    latency_s: 0.002          # filter and RS-232 packet time at 115200 baud
+    jitter: normal
+    jitter_s: 0.0005
+    dropout: 0.0
+  gyro:                       # per axis, rad/s
+    white_sigma: 0.00044      # 0.005 deg/s/sqrt(Hz) noise density over a 25 Hz bandwidth
+    bias_sigma: 0.00017       # turn-on bias, 0.01 deg/s
+    bias_walk_sigma: 0.0000039  # wanders by the 8 deg/h bias instability in about 100 s
+  accelerometer:              # per axis, m/s^2
+    white_sigma: 0.0049       # 100 ug/sqrt(Hz) over 25 Hz
+    bias_sigma: 0.0196        # turn-on bias, 2 mg
+    bias_walk_sigma: 0.00004  # wanders by the 0.04 mg bias instability in about 100 s
+    scale_factor: 0.0         # calibrated
+  roll_pitch:                 # AHRS roll and pitch, rad
+    white_sigma: 0.0017       # 0.1 deg
+    bias_sigma: 0.0035        # 0.2 deg: about the +-0.25 deg accuracy together
+  yaw:                        # AHRS yaw, rad
+    white_sigma: 0.0017       # 0.1 deg
+    bias_sigma: 0.0122        # 0.7 deg: about the +-0.8 deg heading accuracy together
+    bias_walk_sigma: 0.0001   # magnetic disturbances drift it slowly
+  heading:                    # compass heading, rad (its own error)
+    white_sigma: 0.0035       # 0.2 deg
+    bias_sigma: 0.0140        # 0.8 deg
+
+depth:                        # Keller Series 33X class pressure transducer, 0-20 bar abs
+  timing:
+    rate_hz: 10
+    phase_ticks: 1            # not on the IMU's ticks
+    latency_s: 0.005          # conversion and RS-485 exchange
+    jitter: uniform
+    jitter_s: 0.002
+    dropout: 0.0
+  pressure:                   # Pa
+    white_sigma: 20.0         # about 2 mm of water
+    bias_sigma: 500.0         # 0.025 %FS of 20 bar: about 5 cm of water
+    quantisation: 40.0        # 0.002 %FS resolution of 20 bar
+  atmospheric_pressure_pa: 101325.0  # also what the driver subtracts
+  driver_water_density: 0     # what the driver assumes, kg/m^3; 0: the vehicle file's rho
+
+gps:                          # u-blox M8 class receiver, antenna on the tail mast
+  timing:
+    rate_hz: 1                # NMEA/UBX navigation rate (up to 5 Hz is whole ticks too)
+    phase_ticks: 3
+    latency_s: 0.05           # navigation solution and serial output
+    jitter: normal
+    jitter_s: 0.01
+    dropout: 0.0
+  antenna_height_m: 0.1       # antenna above the CB, body -z, m
+  max_antenna_depth_m: 0.5    # fix only with the antenna within this depth of the surface, m
+  time_to_first_fix_s: 5.0    # after each surfacing (and at start), s
+  satellites: 9               # reported with a fix
+  hdop: 0.9                   # reported with a fix
+  horizontal:                 # north and east error, m
+    white_sigma: 0.7
+    bias_sigma: 2.0           # with white: sigma 2.1 m per axis, CEP 2.5 m
+    bias_walk_sigma: 0.05
+  vertical:                   # down error, m
+    white_sigma: 1.0
+    bias_sigma: 3.5
+    bias_walk_sigma: 0.08
+  speed:                      # speed over ground, m/s
+    white_sigma: 0.05         # 0.05 m/s velocity accuracy
+  course:                     # course over ground, rad
+    white_sigma: 0.0052       # 0.3 deg heading accuracy (meaningless when stopped, as on a real receiver)
+
+lbl:                          # acoustic modem ranging to LBL transponders
+  timing:
+    period_s: 2.0             # ping period: one beacon per ping, in turn
+    phase_ticks: 5
+    latency_s: 0.01           # modem to driver, after the reply has arrived
+    jitter: none
+    dropout: 0.0
+  beacons:                    # placeholders: set the transponders of your mission
+    - id: 1
+      position_ned: [100.0, 0.0, 3.0]     # m from the vehicle's NED origin
+    - id: 2
+      position_ned: [0.0, 100.0, 3.0]
+  sound_speed: 1500.0         # m/s
+  turnaround_s: 0.05          # transponder reply delay, s
+  min_depth_m: 0.5            # no reply with the vehicle shallower, m
+  max_range_m: 1000.0         # no reply from farther, m
+  reply_loss: 0.05            # probability that a reply is lost (multipath, noise)
+  range:                      # one-way range, m
+    white_sigma: 0.3
+    scale_factor: 0.0         # a wrong sound speed would show here (e.g. 0.003 for 5 m/s)
+
+dvl:                          # LinkQuest NavQuest 600 Micro / Nortek DVL1000 class
+  timing:
+    rate_hz: 5
+    phase_ticks: 7
+    latency_s: 0.02
+    jitter: normal
+    jitter_s: 0.005
+    dropout: 0.01             # pings without a valid return
+  min_altitude_m: 0.3         # bottom lock from this altitude, m
+  max_altitude_m: 110.0       # up to this altitude, m
+  velocity:                   # per axis, m/s over ground
+    white_sigma: 0.004        # single-ping noise at 5 Hz
+    bias_sigma: 0.001         # the "+-1 mm/s" term
+    scale_factor: 0.002       # a share of the "1 % of speed" term as a calibration error
+  altitude:                   # m
+    white_sigma: 0.02
+    quantisation: 0.01
+
+altimeter:                    # Imagenex 852 class echo sounder, beam along body +z
+  timing:
+    rate_hz: 5
+    phase_ticks: 9
+    latency_s: 0.01
+    jitter: uniform
+    jitter_s: 0.005
+    dropout: 0.01             # pings without an echo
+  min_range_m: 0.3            # beam range window, m
+  max_range_m: 50.0
+  altitude:                   # m
+    white_sigma: 0.02
+    quantisation: 0.01        # range resolution
+
+actuators:                    # the actuator drivers (thruster, fins)
+  command_timeout_s: 0.5      # no command for this long: the failsafe stops the thruster and
+                              # centres the fins; 0: no failsafe
+  thruster_feedback_rate_hz: 10   # thruster state (rpm) publication rate
+  fin_feedback_rate_hz: 10        # fin state (angles) publication rate
