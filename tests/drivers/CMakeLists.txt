@@ -1,2 +1,8 @@
 lauv_add_test(command_check_test SOURCES command_check_test.cpp LIBS lauv::drivers)
 lauv_add_test(actuator_drivers_test SOURCES actuator_drivers_test.cpp LIBS lauv::drivers)
+lauv_add_test(noise_model_test SOURCES noise_model_test.cpp LIBS lauv::drivers)
+lauv_add_test(timing_model_test SOURCES timing_model_test.cpp LIBS lauv::drivers)
+lauv_add_test(geodetic_test SOURCES geodetic_test.cpp LIBS lauv::drivers)
+lauv_add_test(sensor_drivers_test SOURCES sensor_drivers_test.cpp LIBS lauv::drivers)
+lauv_add_test(device_profile_test SOURCES device_profile_test.cpp LIBS lauv::drivers)
+lauv_add_test(vehicle_sensors_test SOURCES vehicle_sensors_test.cpp LIBS lauv::drivers)

@@ -1,0 +1,378 @@
+// Each sensor driver against the physics it models, with noise off so that
+// the expected values are exact and computed here by hand: gravity and
+// centripetal acceleration for the IMU, hydrostatics for the depth sensor,
+// surfacing and geodesy for the GPS, acoustic travel time for the LBL, range
+// windows for the DVL and the altimeter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "lauv/drivers/altimeter_driver.hpp"
+#include "lauv/drivers/depth_driver.hpp"
+#include "lauv/drivers/dvl_driver.hpp"
+#include "lauv/drivers/gps_driver.hpp"
+#include "lauv/drivers/imu_driver.hpp"
+#include "lauv/drivers/lbl_driver.hpp"
+#include "sensor_test_support.hpp"
+
+namespace lauv::drivers {
+namespace {
+
+using testing::kDeg;
+using testing::kG;
+using testing::kRho;
+using testing::kTickNs;
+using testing::Truth;
+using testing::VectorSink;
+
+const SensorSetup kSetup{"v", 1, kTickNs};
+constexpr double kPi = std::numbers::pi;
+
+TimingProfile rate(double hz, double latency_s = 0.0) {
+  TimingProfile t;
+  t.rate_hz = hz;
+  t.latency_s = latency_s;
+  return t;
+}
+
+// Runs `driver` over ticks [from, to) of `truth` and returns what it queued.
+std::vector<OutgoingSample> run(SensorDriver& driver, const Truth& truth, std::int64_t from,
+                                std::int64_t to) {
+  VectorSink sink;
+  for (std::int64_t t = from; t < to; ++t)
+    EXPECT_EQ(driver.sample(truth.at(t), sink), 0);
+  return sink.samples;
+}
+
+OutgoingSample one(SensorDriver& driver, const Truth& truth, std::int64_t tick = 0) {
+  VectorSink sink;
+  driver.sample(truth.at(tick), sink);
+  EXPECT_EQ(sink.samples.size(), 1u);
+  return sink.samples.empty() ? OutgoingSample{} : sink.samples[0];
+}
+
+// --- IMU ---------------------------------------------------------------------
+
+TEST(ImuDriver, AtRestLevelReadsMinusG) {
+  ImuProfile p;
+  p.timing = rate(50.0);
+  ImuDriver imu(p, kSetup);
+  Truth truth;
+  const lauv_msg_Imu m = one(imu, truth).msg.imu;
+  EXPECT_NEAR(m.specific_force[0], 0.0, 1e-12);
+  EXPECT_NEAR(m.specific_force[1], 0.0, 1e-12);
+  EXPECT_NEAR(m.specific_force[2], -kG, 1e-12);
+  for (double w : m.angular_velocity)
+    EXPECT_EQ(w, 0.0);
+  for (double a : m.attitude)
+    EXPECT_NEAR(a, 0.0, 1e-12);
+  EXPECT_NEAR(m.heading, 0.0, 1e-12);
+  EXPECT_STREQ(m.header.vehicle, "v");
+}
+
+// Gravity in body axes for ZYX angles (Fossen eq. 2.18, third column of Rᵀ):
+// g_b = g (−sin θ, cos θ sin φ, cos θ cos φ); the accelerometer reads −g_b.
+TEST(ImuDriver, RotatedGravityAndAttitude) {
+  ImuProfile p;
+  p.timing = rate(50.0);
+  ImuDriver imu(p, kSetup);
+  Truth truth;
+  const double roll = 30 * kDeg, pitch = 20 * kDeg, yaw = 200 * kDeg;
+  truth.set_euler(roll, pitch, yaw);
+  const lauv_msg_Imu m = one(imu, truth).msg.imu;
+  EXPECT_NEAR(m.specific_force[0], kG * std::sin(pitch), 1e-12);
+  EXPECT_NEAR(m.specific_force[1], -kG * std::cos(pitch) * std::sin(roll), 1e-12);
+  EXPECT_NEAR(m.specific_force[2], -kG * std::cos(pitch) * std::cos(roll), 1e-12);
+  EXPECT_NEAR(m.attitude[0], roll, 1e-12);
+  EXPECT_NEAR(m.attitude[1], pitch, 1e-12);
+  EXPECT_NEAR(m.attitude[2], yaw - 2 * kPi, 1e-12);  // AHRS yaw in [−π, π)
+  EXPECT_NEAR(m.heading, yaw, 1e-12);                // compass heading in [0, 2π)
+}
+
+// A steady turn at u = 1.5 m/s, r = 0.2 rad/s: centripetal acceleration
+// u r = 0.3 m/s² towards starboard (+y), although ν̇ = 0.
+TEST(ImuDriver, SteadyTurnFeelsTheCentripetalAcceleration) {
+  ImuProfile p;
+  p.timing = rate(50.0);
+  ImuDriver imu(p, kSetup);
+  Truth truth;
+  truth.state.nu << 1.5, 0, 0, 0, 0, 0.2;
+  truth.acceleration << 0.01, 0.02, 0.03, 0, 0, 0;
+  const lauv_msg_Imu m = one(imu, truth).msg.imu;
+  EXPECT_NEAR(m.specific_force[0], 0.01, 1e-12);
+  EXPECT_NEAR(m.specific_force[1], 0.02 + 0.3, 1e-12);
+  EXPECT_NEAR(m.specific_force[2], 0.03 - kG, 1e-12);
+  EXPECT_EQ(m.angular_velocity[2], 0.2);
+}
+
+TEST(ImuDriver, SamplesOnItsScheduleWithItsLatency) {
+  ImuProfile p;
+  p.timing = rate(50.0, 0.002);
+  ImuDriver imu(p, kSetup);
+  EXPECT_EQ(imu.topic(), "imu");
+  EXPECT_EQ(imu.stream(), StreamId::kImu);
+  EXPECT_DOUBLE_EQ(imu.rate_hz(), 50.0);
+  const auto s = run(imu, Truth{}, 0, 100);
+  ASSERT_EQ(s.size(), 50u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::int64_t t = static_cast<std::int64_t>(2 * i) * kTickNs;
+    EXPECT_EQ(s[i].msg.imu.header.sim_time_ns, t);
+    EXPECT_EQ(s[i].release_ns, t + 2'000'000);
+    EXPECT_EQ(s[i].stream, StreamId::kImu);
+  }
+}
+
+// --- depth -------------------------------------------------------------------
+
+TEST(DepthDriver, HydrostaticPressureAndDepth) {
+  DepthProfile p;
+  p.timing = rate(10.0);
+  DepthDriver depth(p, kSetup);
+  Truth truth;
+  truth.state.position.z() = 10.0;
+  const lauv_msg_DepthSensor m = one(depth, truth).msg.depth;
+  EXPECT_NEAR(m.pressure, 101325.0 + 1000.0 * 9.81 * 10.0, 1e-9);  // 199425 Pa
+  EXPECT_NEAR(m.depth, 10.0, 1e-12);
+
+  truth.state.position.z() = -0.2;  // out of the water: the atmosphere
+  const lauv_msg_DepthSensor air = one(depth, truth, 10).msg.depth;
+  EXPECT_NEAR(air.pressure, 101325.0, 1e-9);
+  EXPECT_NEAR(air.depth, 0.0, 1e-12);
+}
+
+// The depth is derived from the (noisy) pressure as the real driver does: a
+// 981 Pa bias is 0.1 m of water; a driver assuming 1025 kg/m³ reads shallower.
+TEST(DepthDriver, DepthIsDerivedFromThePressure) {
+  DepthProfile p;
+  p.timing = rate(10.0);
+  p.pressure.bias = 981.0;
+  Truth truth;
+  truth.state.position.z() = 10.0;
+  DepthDriver biased(p, kSetup);
+  EXPECT_NEAR(one(biased, truth).msg.depth.depth, 10.1, 1e-12);
+
+  DepthProfile salt;
+  salt.timing = rate(10.0);
+  salt.driver_water_density = 1025.0;
+  DepthDriver sea(salt, kSetup);
+  const lauv_msg_DepthSensor m = one(sea, truth).msg.depth;
+  EXPECT_NEAR(m.pressure, 101325.0 + kRho * kG * 10.0, 1e-9);
+  EXPECT_NEAR(m.depth, 10.0 * 1000.0 / 1025.0, 1e-12);
+}
+
+// --- GPS ---------------------------------------------------------------------
+
+GpsProfile gps_profile() {
+  GpsProfile p;
+  p.timing = rate(1.0);
+  p.antenna_height_m = 0.1;
+  p.max_antenna_depth_m = 0.5;
+  p.time_to_first_fix_s = 5.0;
+  return p;
+}
+
+TEST(GpsDriver, FixOnlyAtTheSurfaceAfterTheTimeToFirstFix) {
+  GpsDriver gps(gps_profile(), GeodeticOrigin{41.185, -8.706, 0.0}, kSetup);
+  Truth truth;
+  truth.state.position.z() = 0.2;  // antenna at 0.1 m
+  VectorSink sink;
+  auto run_to = [&](std::int64_t from, std::int64_t to) {
+    for (std::int64_t t = from; t < to; ++t)
+      gps.sample(truth.at(t), sink);
+  };
+  run_to(0, 1000);                 // t = 0..9 s at the surface from the start
+  truth.state.position.z() = 1.0;  // dive: antenna at 0.9 m
+  run_to(1000, 2000);
+  truth.state.position.z() = 0.55;  // antenna at 0.45 m: within 0.5 m of the surface
+  run_to(2000, 3000);
+  ASSERT_EQ(sink.samples.size(), 30u);
+  for (std::size_t i = 0; i < 30; ++i) {
+    const lauv_msg_Gps& m = sink.samples[i].msg.gps;
+    const bool expected = (i >= 5 && i < 10) || i >= 25;
+    EXPECT_EQ(m.valid, expected) << "t = " << i << " s";
+    if (expected) {
+      EXPECT_EQ(m.satellites, 9u);
+      EXPECT_EQ(m.hdop, 0.9);
+    } else {
+      EXPECT_EQ(m.satellites, 0u);
+      EXPECT_EQ(m.hdop, 99.99);
+    }
+  }
+}
+
+TEST(GpsDriver, AntennaHeightDecidesWhetherItIsOutOfTheWater) {
+  GpsProfile p = gps_profile();
+  p.time_to_first_fix_s = 0.0;
+  GpsDriver gps(p, GeodeticOrigin{}, kSetup);
+  Truth truth;
+  truth.state.position.z() = 0.65;  // antenna at 0.55 m
+  EXPECT_FALSE(one(gps, truth, 0).msg.gps.valid);
+  truth.state.position.z() = 0.59;  // antenna at 0.49 m
+  EXPECT_TRUE(one(gps, truth, 100).msg.gps.valid);
+}
+
+TEST(GpsDriver, PositionOfAKnownOffsetAndTheVelocity) {
+  GpsProfile p = gps_profile();
+  p.antenna_height_m = 0.0;
+  p.time_to_first_fix_s = 0.0;
+  GpsDriver gps(p, GeodeticOrigin{41.185, -8.706, 0.0}, kSetup);
+  Truth truth;
+  truth.state.position = {1000.0, 0.0, 0.0};
+  truth.set_euler(0.0, 0.0, -90 * kDeg);  // heading west
+  truth.state.nu << 1.2, 0, 0, 0, 0, 0;
+  const lauv_msg_Gps m = one(gps, truth).msg.gps;
+  ASSERT_TRUE(m.valid);
+  const double rho = testing::meridian_radius(41.185 * kDeg);
+  EXPECT_NEAR(m.latitude, testing::latitude_north_of(41.185, 1000.0), 1e-3 / rho / kDeg);
+  EXPECT_NEAR(m.longitude, -8.706, 1e-11);
+  EXPECT_NEAR(m.speed_over_ground, 1.2, 1e-12);
+  EXPECT_NEAR(m.course_over_ground, 270 * kDeg, 1e-12);
+}
+
+TEST(GpsDriver, HorizontalNoiseIsInMetres) {
+  GpsProfile p = gps_profile();
+  p.antenna_height_m = 0.0;
+  p.time_to_first_fix_s = 0.0;
+  p.timing = rate(100.0);
+  p.horizontal.white_sigma = 2.0;
+  GpsDriver gps(p, GeodeticOrigin{0.0, 0.0, 0.0}, kSetup);
+  const double m_per_deg_lat = testing::meridian_radius(0.0) * kDeg;
+  const int n = 20000;
+  double sum2 = 0.0;
+  for (const OutgoingSample& s : run(gps, Truth{}, 0, n)) {
+    const double north = s.msg.gps.latitude * m_per_deg_lat;
+    sum2 += north * north;
+  }
+  EXPECT_NEAR(sum2 / n, 4.0, 5.0 * 4.0 * std::sqrt(2.0 / n));
+}
+
+// --- LBL ---------------------------------------------------------------------
+
+LblProfile lbl_profile() {
+  LblProfile p;
+  p.timing.rate_hz = 0.5;  // a ping every 2 s
+  p.beacons = {{7, {100.0, 0.0, 5.0}}, {9, {0.0, 200.0, 5.0}}};
+  p.sound_speed = 1500.0;
+  p.turnaround_s = 0.05;
+  p.min_depth_m = 0.5;
+  p.max_range_m = 1000.0;
+  return p;
+}
+
+TEST(LblDriver, PingsBeaconsInTurnAndReleasesAtTheReply) {
+  LblDriver lbl(lbl_profile(), kSetup);
+  Truth truth;
+  truth.state.position = {0.0, 0.0, 5.0};
+  const auto s = run(lbl, truth, 0, 1000);  // pings at 0, 2, 4, 6, 8 s
+  ASSERT_EQ(s.size(), 5u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const lauv_msg_LblRange& m = s[i].msg.lbl;
+    const double r = i % 2 == 0 ? 100.0 : 200.0;
+    EXPECT_TRUE(m.valid);
+    EXPECT_EQ(m.beacon_id, i % 2 == 0 ? 7u : 9u);
+    EXPECT_NEAR(m.range, r, 1e-9);
+    EXPECT_NEAR(m.travel_time, 2.0 * r / 1500.0, 1e-12);
+    const std::int64_t ping = static_cast<std::int64_t>(i) * 2'000'000'000;
+    const std::int64_t arrival = ping + std::llround((2.0 * r / 1500.0 + 0.05) * 1e9);
+    EXPECT_EQ(m.header.sim_time_ns, arrival);
+    EXPECT_EQ(s[i].release_ns, arrival);
+  }
+}
+
+TEST(LblDriver, NoReplyAtTheSurfaceOrOutOfRange) {
+  Truth truth;
+  truth.state.position = {0.0, 0.0, 0.3};  // above min_depth
+  {
+    LblDriver lbl(lbl_profile(), kSetup);
+    for (const OutgoingSample& s : run(lbl, truth, 0, 1000)) {
+      EXPECT_FALSE(s.msg.lbl.valid);
+      EXPECT_EQ(s.msg.lbl.range, 0.0);
+    }
+  }
+  LblProfile far = lbl_profile();
+  far.beacons = {{3, {1500.0, 0.0, 5.0}}};
+  LblDriver lbl(far, kSetup);
+  truth.state.position = {0.0, 0.0, 5.0};
+  const OutgoingSample s = one(lbl, truth);
+  EXPECT_FALSE(s.msg.lbl.valid);
+  EXPECT_EQ(s.msg.lbl.beacon_id, 3u);
+  // Reported when the listening window for max_range closes.
+  EXPECT_EQ(s.release_ns, std::llround((2.0 * 1000.0 / 1500.0 + 0.05) * 1e9));
+}
+
+TEST(LblDriver, LostReplies) {
+  LblProfile p = lbl_profile();
+  p.reply_loss = 1.0;
+  LblDriver lbl(p, kSetup);
+  Truth truth;
+  truth.state.position = {0.0, 0.0, 5.0};
+  for (const OutgoingSample& s : run(lbl, truth, 0, 1000))
+    EXPECT_FALSE(s.msg.lbl.valid);
+}
+
+// --- DVL and altimeter -------------------------------------------------------
+
+TEST(DvlDriver, BottomLockOnlyWithinItsAltitudeRange) {
+  DvlProfile p;
+  p.timing = rate(5.0);
+  p.min_altitude_m = 0.3;
+  p.max_altitude_m = 110.0;
+  DvlDriver dvl(p, kSetup);
+  Truth truth(40.0);
+  truth.state.nu << 1.4, 0.1, -0.05, 0, 0, 0.1;
+  struct Case {
+    double depth;
+    bool lock;
+  };
+  std::int64_t tick = 0;
+  for (const Case& c : {Case{20.0, true}, Case{39.8, false}, Case{39.6, true}, Case{0.1, true}}) {
+    truth.state.position.z() = c.depth;
+    const lauv_msg_Dvl m = one(dvl, truth, tick).msg.dvl;
+    tick += 20;
+    EXPECT_EQ(m.bottom_lock, c.lock) << c.depth;
+    if (c.lock) {
+      EXPECT_NEAR(m.altitude, 40.0 - c.depth, 1e-12);
+      EXPECT_EQ(m.velocity[0], 1.4);
+      EXPECT_EQ(m.velocity[1], 0.1);
+      EXPECT_EQ(m.velocity[2], -0.05);
+    } else {
+      EXPECT_EQ(m.altitude, 0.0);
+      EXPECT_EQ(m.velocity[0], 0.0);
+    }
+  }
+  Truth deep(200.0);
+  deep.state.position.z() = 89.0;  // 111 m above the seabed
+  EXPECT_FALSE(one(dvl, deep, tick).msg.dvl.bottom_lock);
+  Truth open_water;  // no seabed
+  EXPECT_FALSE(one(dvl, open_water, tick + 20).msg.dvl.bottom_lock);
+}
+
+TEST(AltimeterDriver, ValidWithinItsBeamRange) {
+  AltimeterProfile p;
+  p.timing = rate(10.0);
+  p.min_range_m = 0.3;
+  p.max_range_m = 50.0;
+  AltimeterDriver alt(p, kSetup);
+  Truth truth(40.0);
+  truth.state.position.z() = 10.0;
+  lauv_msg_Altimeter m = one(alt, truth, 0).msg.altimeter;
+  EXPECT_TRUE(m.valid);
+  EXPECT_NEAR(m.altitude, 30.0, 1e-12);
+  // Pitched 60°: the beam meets the seabed at 30 / cos 60° = 60 m > 50 m.
+  truth.set_euler(0.0, 60 * kDeg, 0.0);
+  EXPECT_FALSE(one(alt, truth, 10).msg.altimeter.valid);
+  // 45°: 42.4 m, in range; the vertical altitude is reported.
+  truth.set_euler(0.0, 45 * kDeg, 0.0);
+  m = one(alt, truth, 20).msg.altimeter;
+  EXPECT_TRUE(m.valid);
+  EXPECT_NEAR(m.altitude, 30.0, 1e-12);
+  truth.set_euler(0.0, 0.0, 0.0);
+  truth.state.position.z() = 39.8;  // 0.2 m: too close
+  EXPECT_FALSE(one(alt, truth, 30).msg.altimeter.valid);
+  Truth open_water;
+  EXPECT_FALSE(one(alt, open_water, 40).msg.altimeter.valid);
+}
+
+}  // namespace
+}  // namespace lauv::drivers
