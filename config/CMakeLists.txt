@@ -17,3 +17,6 @@ install(DIRECTORY devices/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/devices
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml" PATTERN "*.hist")
 install(DIRECTORY scenarios/ DESTINATION ${LAUV_INSTALL_SCENARIODIR}
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
+# lauvsim-autopilot's example missions: <datadir>/lauvsim/missions/*.yaml
+install(DIRECTORY missions/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lauvsim/missions
+  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")

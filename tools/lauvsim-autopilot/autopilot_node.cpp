@@ -306,8 +306,13 @@ int Node::run(const std::atomic<bool>& stop) {
       last_data = now;
 
     if (o_.lockstep) {
-      // Register with the daemon (tick −1) as soon as it listens.
-      if (!registered && ack_.matched() > 0) {
+      // Register (tick −1) once this controller hears the daemon's clock and
+      // the sensors it steers by, and the daemon hears it: from then on no
+      // sample of theirs is lost to discovery, so a daemon that waits for the
+      // registration before tick 0 gets the same run every time.
+      if (!registered && ack_.matched() > 0 && clock_.reader.matched() > 0 &&
+          imu_.reader.matched() > 0 && depth_.reader.matched() > 0 &&
+          thruster_state_.reader.matched() > 0) {
         write_ack(-1);
         registered = true;
       }
