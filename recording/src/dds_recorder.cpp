@@ -44,6 +44,19 @@ std::string library_name(const std::string& configured) {
 
 }  // namespace
 
+std::vector<RecordedTopic> catalogue_topics(std::span<const std::string> vehicles) {
+  std::vector<RecordedTopic> out;
+  for (const dds::TopicSpec& spec : dds::topic_catalogue()) {
+    if (!spec.per_vehicle) {
+      out.push_back({spec.name, &spec});
+      continue;
+    }
+    for (const std::string& v : vehicles)
+      out.push_back({dds::topic_name(spec, v), &spec});
+  }
+  return out;
+}
+
 DdsRecorder::DdsRecorder(const dds::Participant& participant, std::span<const RecordedTopic> topics,
                          const std::filesystem::path& path, const DdsRecorderOptions& options)
     : path_(path),

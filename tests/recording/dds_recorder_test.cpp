@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "lauv/dds/endpoint.hpp"
@@ -186,6 +187,22 @@ TEST_F(DdsRecorderTest, BadTopicListIsAClearError) {
   EXPECT_THROW(DdsRecorder(p, twice, dir_ / "y.mcap"), std::invalid_argument);
   std::vector<RecordedTopic> ok{{"lauv_1/imu", imu}};
   EXPECT_THROW(DdsRecorder(p, ok, dir_ / "no" / "dir" / "z.mcap"), McapError);
+}
+
+TEST(CatalogueTopics, EveryVehicleTopicPerVehicleAndDaemonTopicsOnce) {
+  const std::vector<std::string> vehicles{"lauv_1", "lauv_2"};
+  const auto list = catalogue_topics(vehicles);
+  // The catalogue has 11 per-vehicle topics and 3 daemon-wide ones (topics.hpp).
+  EXPECT_EQ(list.size(), 11u * 2 + 3);
+  std::set<std::string> names;
+  for (const RecordedTopic& t : list) {
+    ASSERT_NE(t.spec, nullptr);
+    EXPECT_TRUE(names.insert(t.name).second) << t.name;
+  }
+  EXPECT_EQ(names.count("lauv_2/thruster/command"), 1u);
+  EXPECT_EQ(names.count("lauv_1/imu"), 1u);
+  EXPECT_EQ(names.count("lauvsim/clock"), 1u);
+  EXPECT_EQ(names.count("lauv_1/lauvsim/clock"), 0u);
 }
 
 }  // namespace

@@ -43,6 +43,10 @@ struct RecordedTopic {
   const dds::TopicSpec* spec = nullptr;
 };
 
+/// Every topic of the catalogue: the per-vehicle ones for each of `vehicles`,
+/// the daemon-wide ones once ("record everything" for --record).
+std::vector<RecordedTopic> catalogue_topics(std::span<const std::string> vehicles);
+
 struct DdsRecorderOptions {
   /// The open chunk is written and fflush()ed at least this often.
   std::chrono::nanoseconds flush_period = std::chrono::seconds(1);
