@@ -19,6 +19,15 @@
 #include "lauv/idl/idl_schema.hpp"
 #include "lauv/recording/mcap_reader.hpp"
 
+// Under ThreadSanitizer: Cyclone DDS (Debian's libddsc) is not instrumented,
+// so its threads' own synchronisation is invisible to TSan and their buffer
+// hand-offs (recvmsg in the receive thread, memcpy in the delivery thread) are
+// reported as races between two Cyclone threads. Suppress reports that involve
+// libddsc frames; the recorder's own threads and counters stay checked.
+extern "C" const char* __tsan_default_suppressions() {
+  return "race:libddsc.so\n";
+}
+
 namespace lauv::recording {
 namespace {
 
