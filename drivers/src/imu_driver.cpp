@@ -21,7 +21,10 @@ std::int64_t ImuDriver::measure(const SensorContext& ctx, OutgoingSample& out) n
   const model::VehicleState& s = *ctx.state;
   const model::Vector3 v = s.nu.head<3>();
   const model::Vector3 w = s.nu.tail<3>();
-  const model::Vector3 a = ctx.acceleration->head<3>() + w.cross(v);
+  // Before the first step there is no ν̇ yet: take it as zero.
+  const model::Vector3 v_dot =
+      ctx.acceleration ? model::Vector3(ctx.acceleration->head<3>()) : model::Vector3::Zero();
+  const model::Vector3 a = v_dot + w.cross(v);
   const model::Vector3 g_body =
       s.attitude.toRotationMatrix().transpose() * model::Vector3(0.0, 0.0, ctx.params->gravity);
   const model::Vector3 f = a - g_body;

@@ -71,6 +71,20 @@ TEST(ImuDriver, AtRestLevelReadsMinusG) {
   EXPECT_STREQ(m.header.vehicle, "v");
 }
 
+// Before the first step the context may carry no ν̇: the IMU takes it as zero.
+TEST(ImuDriver, WithoutAccelerationReadsGravityOnly) {
+  ImuProfile p;
+  p.timing = rate(50.0);
+  ImuDriver imu(p, kSetup);
+  Truth truth;
+  SensorContext ctx = truth.at(0);
+  ctx.acceleration = nullptr;
+  VectorSink sink;
+  ASSERT_EQ(imu.sample(ctx, sink), 0);
+  ASSERT_EQ(sink.samples.size(), 1u);
+  EXPECT_NEAR(sink.samples[0].msg.imu.specific_force[2], -kG, 1e-12);
+}
+
 // Gravity in body axes for ZYX angles (Fossen eq. 2.18, third column of Rᵀ):
 // g_b = g (−sin θ, cos θ sin φ, cos θ cos φ); the accelerometer reads −g_b.
 TEST(ImuDriver, RotatedGravityAndAttitude) {
