@@ -37,6 +37,7 @@ environment:
 vehicles:
   - name: lauv_1                     # letters, digits and _: it names the DDS topics
     vehicle_file: vehicles/lauv.yaml # the vehicle's parameters
+    devices: devices/lauv.yaml       # its sensors and actuator drivers (absent: no sensors)
     origin:                          # WGS-84 position of this vehicle's NED origin
       latitude_deg: 41.1850          # Porto harbour, where the LAUV was developed
       longitude_deg: -8.7060

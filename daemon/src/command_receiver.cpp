@@ -168,8 +168,12 @@ void CommandReceiver::take_acks(platform::MonotonicTime now) {
     for (int i = 0; i < n; ++i) {
       if (!lockstep_)
         continue;  // not a lock-step run: acknowledgements mean nothing here
-      const AckResult r = lockstep_->on_ack(a[i]);
+      const AckResult r = lockstep_->on_ack(a[i], now);
       const std::string who(a[i].controller, strnlen(a[i].controller, sizeof a[i].controller));
+      if (r == AckResult::kRegistered)
+        spdlog::info("lock-step: controller {} registered (vehicle {})", who, a[i].header.vehicle);
+      if (r == AckResult::kLeft)
+        spdlog::info("lock-step: controller {} has left at tick {}", who, lockstep_->awaited());
       if (r == AckResult::kUnknownController) {
         rejections_->reject(dds::topic::kLockstepAck, Rejection::kWrongVehicle,
                             "controller '" + who + "' is not in lockstep.controllers", now);
@@ -184,6 +188,12 @@ void CommandReceiver::take_acks(platform::MonotonicTime now) {
 void CommandReceiver::supervise_lockstep(platform::MonotonicTime now) {
   while (lockstep_->try_advance(now))
     gate_->grant(1);
+  if (lockstep_->all_left()) {
+    if (!controllers_left_.exchange(true))
+      spdlog::info("lock-step: every controller has left: the run ends at tick {}",
+                   lockstep_->awaited());
+    return;
+  }
   const std::vector<std::string> late = lockstep_->overdue(now);
   if (!late.empty()) {
     spdlog::critical(
@@ -212,7 +222,7 @@ void CommandReceiver::run() {
         std::chrono::duration<double>(config_.lockstep.tick_timeout).count(),
         std::chrono::duration<double>(config_.lockstep.start_timeout).count());
   }
-  while (!stop_.load() && !lockstep_failed_.load()) {
+  while (!stop_.load() && !lockstep_failed_.load() && !controllers_left_.load()) {
     waitset_.wait(kWait);
     const auto now = platform::MonotonicClock::now();
     take_commands(now);  // before the acknowledgements that may name them

@@ -19,8 +19,10 @@
 #include "lauv/daemon/simulation.hpp"
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/daemon/trace_writer.hpp"
+#include "lauv/dds/topics.hpp"
 #include "lauv/model/vehicle_file.hpp"
 #include "lauv/platform/systemd_notify.hpp"
+#include "lauv/recording/dds_recorder.hpp"
 
 namespace lauv::daemon {
 namespace {
@@ -258,6 +260,25 @@ nlohmann::json summary_json(const DaemonConfig& c, const Simulation& sim,
           {"vehicles", vehicles}};
 }
 
+// Every topic of the catalogue, for every vehicle: what is published and what
+// is received (commands, acknowledgements) alike.
+std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
+                                                        const dds::Participant& p,
+                                                        const std::filesystem::path& path) {
+  std::vector<recording::RecordedTopic> topics;
+  for (const dds::TopicSpec& spec : dds::topic_catalogue()) {
+    if (!spec.per_vehicle) {
+      topics.push_back({spec.name, &spec});
+      continue;
+    }
+    for (const VehicleConfig& v : c.vehicles)
+      topics.push_back({dds::topic_name(spec, v.name), &spec});
+  }
+  recording::DdsRecorderOptions o;
+  o.profile = "lauvsim";
+  return std::make_unique<recording::DdsRecorder>(p, topics, path, o);
+}
+
 void send(const platform::Status& s, const char* what) {
   if (!s.ok())
     spdlog::warn("sd_notify {}: {}", what, s.error().message);
@@ -351,6 +372,7 @@ int run_daemon(const DaemonOptions& options) {
   std::unique_ptr<platform::SpscQueue<drivers::OutgoingSample>> outgoing;
   std::unique_ptr<QueueSink> outgoing_sink;
   std::unique_ptr<DdsInterface> dds;
+  std::unique_ptr<recording::DdsRecorder> recorder;
   if (config.dds.enabled) {
     try {
       outgoing = std::make_unique<platform::SpscQueue<drivers::OutgoingSample>>(kOutgoingQueue);
@@ -359,6 +381,18 @@ int run_daemon(const DaemonOptions& options) {
     } catch (const std::exception& e) {
       spdlog::critical("cannot start the DDS side (domain {}): {}", config.dds.domain, e.what());
       return kExitFailure;
+    }
+    if (!options.record.empty()) {
+      try {
+        recorder = start_recording(config, dds->participant(), options.record);
+      } catch (const std::exception& e) {
+        spdlog::critical("cannot record to '{}': {}", options.record.string(), e.what());
+        return kExitFailure;
+      }
+      spdlog::info(
+          "recording every DDS sample to {} (valid up to the last chunk, flushed every "
+          "second, even if killed)",
+          options.record.string());
     }
     spdlog::info("DDS: domain {}, {}; {} vehicle(s), topics '<vehicle>/<device>'",
                  config.dds.domain,
@@ -484,6 +518,15 @@ int run_daemon(const DaemonOptions& options) {
   output.join();
   if (dds)
     dds->join();
+  bool recording_failed = false;
+  if (recorder) {
+    recording_failed = !recorder->stop();
+    if (recording_failed) {
+      spdlog::error("recording {}: {}", options.record.string(), recorder->error());
+    } else {
+      spdlog::info("recording {}: {} samples", options.record.string(), recorder->total_recorded());
+    }
+  }
   drain_samples();
   telemetry.count_dropped(control.samples_dropped.exchange(0));
   const TelemetrySnapshot total = telemetry.total(sim->sim_time_ns(), MonotonicClock::now());
@@ -503,7 +546,9 @@ int run_daemon(const DaemonOptions& options) {
     spdlog::warn("{} loop log event(s) dropped (log queue full)", loop_log.dropped());
   }
   const bool lockstep_failed = dds && dds->lockstep_failed();
-  return pump.failed() || control.failed.load() || lockstep_failed ? kExitFailure : kExitOk;
+  return pump.failed() || control.failed.load() || lockstep_failed || recording_failed
+             ? kExitFailure
+             : kExitOk;
 }
 
 }  // namespace lauv::daemon

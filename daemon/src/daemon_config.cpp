@@ -83,7 +83,22 @@ model::EnvironmentParams parse_environment(const YamlSection& s) {
   return e;
 }
 
-VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& base_dir) {
+drivers::ActuatorDriverConfig actuator_config(const drivers::ActuatorProfile& a,
+                                              platform::Duration period) {
+  const auto ticks = [&](double rate_hz) {
+    return std::max<std::int64_t>(
+        1, std::llround(1e9 / (rate_hz * static_cast<double>(period.count()))));
+  };
+  drivers::ActuatorDriverConfig c;
+  c.thruster_timeout = a.command_timeout;
+  c.fin_timeout = a.command_timeout;
+  c.thruster_feedback_ticks = ticks(a.thruster_feedback_rate_hz);
+  c.fin_feedback_ticks = ticks(a.fin_feedback_rate_hz);
+  return c;
+}
+
+VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& base_dir,
+                            platform::Duration period) {
   VehicleConfig v;
   v.name = s.text("name");
   // It prefixes the vehicle's DDS topic names, where Cyclone allows letters,
@@ -107,6 +122,14 @@ VehicleConfig parse_vehicle(const YamlSection& s, const std::filesystem::path& b
       throw;
     s.fail("vehicle_file", e.what());
   }
+  if (s.has("devices") && !s.text("devices").empty()) {
+    const std::filesystem::path d = s.text("devices");
+    v.devices_file = d.is_absolute() ? d : base_dir / d;
+    if (!std::filesystem::is_regular_file(v.devices_file))
+      s.fail("devices", "cannot read the device file '" + v.devices_file.string() + "'");
+    v.devices = drivers::load_device_profile(v.devices_file, period);  // its own file:line
+  }
+  v.actuators = actuator_config(v.devices.actuators, period);
   if (s.has("origin")) {
     const YamlSection o = s.section("origin", {"latitude_deg", "longitude_deg"}, {"altitude_m"});
     v.origin.latitude_deg = o.number("latitude_deg");
@@ -271,8 +294,8 @@ DaemonConfig parse_daemon_config(const std::string& yaml, const std::string& sou
   }
   std::set<std::string> names;
   for (const YamlSection& v :
-       top.sections("vehicles", {"name", "vehicle_file"}, {"origin", "initial"})) {
-    c.vehicles.push_back(parse_vehicle(v, base_dir));
+       top.sections("vehicles", {"name", "vehicle_file"}, {"devices", "origin", "initial"})) {
+    c.vehicles.push_back(parse_vehicle(v, base_dir, c.loop.period));
     if (!names.insert(c.vehicles.back().name).second) {
       v.fail("name", "duplicate vehicle name '" + c.vehicles.back().name + "'");
     }

@@ -14,10 +14,11 @@ std::string_view bounded(const char* s, std::size_t n) {
 
 LockstepCoordinator::LockstepCoordinator(std::vector<std::string> controllers,
                                          platform::Duration tick_timeout,
-                                         platform::Duration start_timeout)
-    : tick_timeout_(tick_timeout), start_timeout_(start_timeout) {
+                                         platform::Duration start_timeout,
+                                         platform::Duration settle)
+    : tick_timeout_(tick_timeout), start_timeout_(start_timeout), settle_(settle) {
   for (std::string& n : controllers)
-    controllers_.push_back({std::move(n), {}, -1, 0, 0});
+    controllers_.push_back({std::move(n), {}, false, false, -1, 0, 0});
 }
 
 void LockstepCoordinator::start(platform::MonotonicTime now) {
@@ -28,12 +29,27 @@ platform::Duration LockstepCoordinator::timeout() const noexcept {
   return awaited_ == 0 ? start_timeout_ : tick_timeout_;
 }
 
-AckResult LockstepCoordinator::on_ack(const lauv_msg_LockstepAck& ack) {
+AckResult LockstepCoordinator::on_ack(const lauv_msg_LockstepAck& ack,
+                                      platform::MonotonicTime now) {
   const std::string_view name = bounded(ack.controller, sizeof ack.controller);
   auto c = std::find_if(controllers_.begin(), controllers_.end(),
                         [&](const Controller& x) { return x.name == name; });
   if (c == controllers_.end())
     return AckResult::kUnknownController;
+  if (ack.tick == -2) {
+    if (c->left)
+      return AckResult::kDuplicate;
+    c->left = true;
+    return AckResult::kLeft;
+  }
+  if (ack.tick == -1) {
+    if (c->registered)
+      return AckResult::kDuplicate;
+    c->registered = true;
+    c->vehicle = std::string(bounded(ack.header.vehicle, sizeof ack.header.vehicle));
+    last_registration_ = now;
+    return AckResult::kRegistered;
+  }
   if (ack.tick > awaited_)
     return AckResult::kFromTheFuture;
   if (ack.tick < awaited_ || c->acked == ack.tick)
@@ -67,19 +83,34 @@ bool LockstepCoordinator::commands_arrived(const Controller& c) const {
 }
 
 bool LockstepCoordinator::try_advance(platform::MonotonicTime now) {
+  if (all_left())
+    return false;
   for (const Controller& c : controllers_) {
-    if (c.acked != awaited_ || !commands_arrived(c))
+    if (c.left)
+      continue;
+    if (!c.registered || c.acked != awaited_ || !commands_arrived(c))
       return false;
   }
+  if (awaited_ == 0 && now - last_registration_ < settle_)
+    return false;
   ++awaited_;
   since_ = now;
   return true;
 }
 
+bool LockstepCoordinator::all_left() const noexcept {
+  return std::all_of(controllers_.begin(), controllers_.end(),
+                     [](const Controller& c) { return c.left; });
+}
+
 std::vector<std::string> LockstepCoordinator::missing() const {
   std::vector<std::string> out;
   for (const Controller& c : controllers_) {
-    if (c.acked != awaited_)
+    if (c.left)
+      continue;
+    if (!c.registered)
+      out.push_back(c.name + " (not registered)");
+    else if (c.acked != awaited_)
       out.push_back(c.name);
     else if (!commands_arrived(c))
       out.push_back(c.name + " (commands not arrived)");

@@ -44,12 +44,15 @@ Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
       world_(config.world),
       scenario_(scenario) {
   names_.reserve(config.vehicles.size());
+  sensors_.reserve(config.vehicles.size());
   actuators_.reserve(config.vehicles.size());
   failsafes_.reserve(config.vehicles.size());
   for (const VehicleConfig& v : config.vehicles) {
     names_.push_back(v.name);
     actuators_.emplace_back(v.actuators, static_cast<int>(actuators_.size()),
                             names_.back().c_str());
+    sensors_.emplace_back(v.devices, static_cast<int>(sensors_.size()), v.name, v.origin,
+                          config.seed, config.loop.period);
     const model::VehicleId id = world_.add_vehicle(v.name, v.params, v.initial);
     model::ActuatorState a;
     a.rpm = v.initial_rpm;
@@ -112,6 +115,17 @@ void Simulation::sample(drivers::SampleSink& sink) {
   const std::int64_t t = sim_time_ns();
   for (int v = 0; v < world_.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
+    drivers::SensorContext ctx;
+    ctx.tick = tick;
+    ctx.sim_time_ns = t;
+    ctx.period_ns = period_ns_;
+    ctx.vehicle = v;
+    ctx.vehicle_name = names_[i].c_str();
+    ctx.state = &world_.state(v);
+    ctx.acceleration = &world_.last_acceleration(v);
+    ctx.params = &world_.model(v).params();
+    ctx.environment = &world_.environment();
+    samples_refused_ += sensors_[i].sample(ctx, sink);
     samples_refused_ +=
         actuators_[i].sample(tick, t, world_.actuator_state(v), world_.command(v), sink);
     if (tick % truth_ticks_ == 0) {

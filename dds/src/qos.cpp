@@ -11,6 +11,8 @@ Qos make_qos(StreamKind kind, const QosOptions& o) {
           q.get(), o.reliable_sensors ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
           DDS_SECS(1));
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, o.reliable_sensors ? 256 : 8);
+      if (o.reliable_sensors)  // a reader matched a little late still gets the samples
+        dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;
     case StreamKind::kCommand:
       dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));

@@ -15,6 +15,7 @@
 namespace lauv::daemon::test_support {
 
 inline const std::string kVehicleFile = LAUV_SOURCE_DIR "/config/vehicles/lauv.yaml";
+inline const std::string kDeviceFile = LAUV_SOURCE_DIR "/config/devices/lauv.yaml";
 
 /// `text` with the single occurrence of `from` replaced by `to`.
 inline std::string replace_once(std::string text, const std::string& from, const std::string& to) {
@@ -61,12 +62,13 @@ inline int line_of(const std::string& text, const std::string& needle) {
   return line;
 }
 
-/// config/lauvsimd.yaml with the absolute vehicle file and DDS off (tests
-/// that use DDS turn it on with their own domain: with_dds()).
+/// config/lauvsimd.yaml with absolute vehicle and device files and DDS off
+/// (tests that use DDS turn it on with their own domain: with_dds()).
 inline std::string default_config_text() {
-  const std::string text =
+  std::string text =
       replace_once(read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml"),
                    "vehicle_file: vehicles/lauv.yaml", "vehicle_file: " + kVehicleFile);
+  text = replace_once(text, "devices: devices/lauv.yaml", "devices: " + kDeviceFile);
   return set_key(text, "  enabled:", "false");
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 #include <string>
 
 #include "config_text.hpp"
@@ -189,6 +190,49 @@ TEST_F(SimulationStep, AnOrdinaryRunNeverFails) {
   step_to(sim, 1000);
   EXPECT_FALSE(sim.failed());
   EXPECT_EQ(sim.failed_tick(), -1);
+}
+
+}  // namespace
+}  // namespace lauv::daemon
+
+namespace lauv::daemon {
+namespace {
+
+struct CountingSink final : drivers::SampleSink {
+  std::map<drivers::StreamId, int> count;
+  std::int64_t last_clock_tick = -1;
+  bool push(const drivers::OutgoingSample& s) noexcept override {
+    ++count[s.stream];
+    if (s.stream == drivers::StreamId::kClock)
+      last_clock_tick = s.msg.clock.tick;
+    return true;
+  }
+};
+
+// One second of the default LAUV: each device's samples at the rate its
+// device file gives (config/devices/lauv.yaml: IMU 50 Hz, depth 10 Hz, GPS
+// 1 Hz, DVL and altimeter 5 Hz, actuator feedback 10 Hz), ground truth at
+// dds.truth_rate_hz (10 Hz) and one clock mark per tick. GPS and DVL publish
+// invalid samples too, as the real devices do; the LBL replies depend on
+// the geometry and are not counted here.
+TEST_F(SimulationStep, DriversQueueTheirSamplesAtTheirRates) {
+  Scenario none;
+  Simulation sim(config_, none);
+  CountingSink sink;
+  for (int i = 0; i < 100; ++i)
+    sim.step({}, &sink);
+  using drivers::StreamId;
+  EXPECT_EQ(sink.count[StreamId::kImu], 50);
+  EXPECT_EQ(sink.count[StreamId::kDepth], 10);
+  EXPECT_EQ(sink.count[StreamId::kGps], 1);
+  EXPECT_EQ(sink.count[StreamId::kDvl], 5);
+  EXPECT_EQ(sink.count[StreamId::kAltimeter], 5);
+  EXPECT_EQ(sink.count[StreamId::kThrusterState], 10);
+  EXPECT_EQ(sink.count[StreamId::kFinState], 10);
+  EXPECT_EQ(sink.count[StreamId::kGroundTruth], 10);
+  EXPECT_EQ(sink.count[StreamId::kClock], 100);
+  EXPECT_EQ(sink.last_clock_tick, 100);
+  EXPECT_EQ(sim.samples_refused(), 0);
 }
 
 }  // namespace

@@ -253,8 +253,10 @@ int Node::finish(int code, const std::string& result, const std::string& reason)
                  std::max(newest_clock_ns_, estimator_.estimate().sim_time_ns));
   dds_wait_for_acks(thruster_cmd_.handle(), DDS_SECS(1));
   dds_wait_for_acks(fin_cmd_.handle(), DDS_SECS(1));
-  if (ack_)
+  if (ack_) {
+    write_ack(-2);  // leaving: the daemon stops waiting for this controller
     dds_wait_for_acks(ack_.handle(), DDS_SECS(1));
+  }
   run_.result = result;
   run_.reason = reason;
   auto add = [&](const auto& in) { run_.topics[in.reader.topic()] = in.count; };

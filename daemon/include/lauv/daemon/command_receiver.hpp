@@ -38,8 +38,11 @@ class CommandReceiver {
   void stop();
   /// True if a controller missed the lock-step timeout (the run stopped).
   bool lockstep_failed() const noexcept { return lockstep_failed_.load(); }
-  /// Set when the run must stop (a lock-step failure); the supervisor polls it.
-  bool stop_requested() const noexcept { return lockstep_failed_.load(); }
+  /// Set when the run must stop: a lock-step failure, or every lock-step
+  /// controller has left (a normal end). The supervisor polls it.
+  bool stop_requested() const noexcept {
+    return lockstep_failed_.load() || controllers_left_.load();
+  }
 
  private:
   struct VehicleReaders;
@@ -60,6 +63,7 @@ class CommandReceiver {
   std::unique_ptr<RejectionLog> rejections_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> lockstep_failed_{false};
+  std::atomic<bool> controllers_left_{false};
   platform::MonotonicTime next_wait_report_{};
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "lauv/drivers/actuator_drivers.hpp"
+#include "lauv/drivers/device_profile.hpp"
 #include "lauv/drivers/geodetic.hpp"
 #include "lauv/model/vehicle_params.hpp"
 #include "lauv/model/world.hpp"
@@ -47,7 +48,9 @@ struct VehicleConfig {
   model::VehicleState initial;         // at the CB
   double initial_rpm = 0.0;
   GeodeticOrigin origin;
-  drivers::ActuatorDriverConfig actuators;  // failsafe timeouts, feedback rates
+  std::filesystem::path devices_file;       // the device file; empty: no sensors simulated
+  drivers::DeviceProfile devices;           // its sensor and actuator driver profiles
+  drivers::ActuatorDriverConfig actuators;  // from devices.actuators: failsafe, feedback rates
 };
 
 struct LoopConfig {

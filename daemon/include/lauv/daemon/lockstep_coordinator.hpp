@@ -19,6 +19,8 @@ namespace lauv::daemon {
 
 enum class AckResult {
   kAccepted,
+  kRegistered,         // tick −1: the controller is ready
+  kLeft,               // tick −2: the controller is done; no longer waited for
   kDuplicate,          // a tick already granted: ignored
   kUnknownController,  // not in lockstep.controllers
   kFromTheFuture,      // a tick not published yet: a protocol error
@@ -27,14 +29,17 @@ enum class AckResult {
 class LockstepCoordinator {
  public:
   LockstepCoordinator(std::vector<std::string> controllers, platform::Duration tick_timeout,
-                      platform::Duration start_timeout);
+                      platform::Duration start_timeout,
+                      platform::Duration settle = std::chrono::milliseconds(200));
 
   /// Starts the clock of tick 0 (published when the loop starts).
   void start(platform::MonotonicTime now);
   /// The tick whose acknowledgements are awaited.
   std::int64_t awaited() const noexcept { return awaited_; }
 
-  AckResult on_ack(const lauv_msg_LockstepAck& ack);
+  /// `now`: when it arrived (registrations start the settle time).
+  AckResult on_ack(const lauv_msg_LockstepAck& ack,
+                   platform::MonotonicTime now = platform::MonotonicTime{});
   /// A command (accepted or rejected: it arrived) with its writer's sequence number.
   void on_command(std::string_view vehicle, bool thruster, std::uint64_t seq);
 
@@ -45,6 +50,8 @@ class LockstepCoordinator {
   /// passed (empty before that); a controller whose acknowledgement came but
   /// whose commands did not is listed as "NAME (commands not arrived)".
   std::vector<std::string> overdue(platform::MonotonicTime now) const;
+  /// True once every controller has left (tick −2): the run is over.
+  bool all_left() const noexcept;
   /// Everyone still missing for the awaited tick, timeout or not.
   std::vector<std::string> missing() const;
   platform::Duration timeout() const noexcept;
@@ -53,6 +60,8 @@ class LockstepCoordinator {
   struct Controller {
     std::string name;
     std::string vehicle;
+    bool registered = false;
+    bool left = false;
     std::int64_t acked = -1;
     std::uint64_t thruster_seq = 0, fin_seq = 0;
   };
@@ -64,7 +73,8 @@ class LockstepCoordinator {
 
   std::vector<Controller> controllers_;
   std::vector<Received> received_;
-  platform::Duration tick_timeout_, start_timeout_;
+  platform::Duration tick_timeout_, start_timeout_, settle_;
+  platform::MonotonicTime last_registration_{};
   std::int64_t awaited_ = 0;
   platform::MonotonicTime since_{};
 };

@@ -19,6 +19,9 @@
 #include "lauv/daemon/scenario.hpp"
 #include "lauv/daemon/state_hash.hpp"
 #include "lauv/drivers/actuator_command_event.hpp"
+#include "lauv/drivers/actuator_drivers.hpp"
+#include "lauv/drivers/outgoing_sample.hpp"
+#include "lauv/drivers/vehicle_sensors.hpp"
 #include "lauv/model/world.hpp"
 
 namespace lauv::daemon {
@@ -87,6 +90,7 @@ class Simulation {
   ScenarioPlayer scenario_;
   std::vector<std::string> names_;  // stable storage for the drivers' headers
   std::vector<drivers::ActuatorDrivers> actuators_;
+  std::vector<drivers::VehicleSensors> sensors_;
   std::vector<int> failsafes_;  // capacity: every vehicle, reserved at construction
   std::int64_t samples_refused_ = 0;
   StateHash hash_;

@@ -1,8 +1,9 @@
 // The QoS of each kind of stream (docs/topics.md), in one place so that the
 // daemon, the controller and the tools always match:
 //   sensor   best-effort, keep-last 8, volatile: a late sample is worth less
-//            than the next one (reliable in lock-step runs, where every sample
-//            must arrive for the run to be reproducible);
+//            than the next one (reliable and transient-local, keep-last 256,
+//            in lock-step runs, where every sample must arrive for the run to
+//            be reproducible, even at a reader that matched a moment late);
 //   command  reliable, keep-last 1, volatile, with a deadline: only the latest
 //            command matters, and a missed deadline is what the failsafe is for;
 //   latched  reliable, keep-last 1, transient-local: clock, status and
