@@ -20,14 +20,14 @@ build-%: deps
 build: build-release
 
 # The main job: the daemon on the default configuration (one LAUV, 100 Hz
-# real-time loop, degrading gracefully where SCHED_FIFO is not allowed) flying
-# the short scenario config/scenarios/dive.yaml, then printing its summary.
-RUN_DURATION ?= 35
+# real-time loop, degrading gracefully where SCHED_FIFO is not allowed, DDS
+# on loopback) and the example autopilot in its own process flying the
+# mission config/missions/dive-turn-surface.yaml (about 65 s) with the
+# simulated sensors; prints the errors achieved, the recording and the track.
 run: deps
 	$(CMAKE) --preset release >/dev/null
-	$(CMAKE) --build --preset release --target lauvsimd
-	build/release/daemon/lauvsimd --config config/lauvsimd.yaml \
-	  --scenario config/scenarios/dive.yaml --duration $(RUN_DURATION)
+	$(CMAKE) --build --preset release --target lauvsimd lauvsim-autopilot lauvsim
+	scripts/run-mission
 
 test-release: build-release
 	$(CTEST) --preset release -j2
