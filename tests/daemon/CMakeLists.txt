@@ -25,3 +25,7 @@ lauv_add_lauvsimd_test(lauvsimd_notify_test SOURCES lauvsimd_notify_test.cpp
   LIBS nlohmann_json::nlohmann_json LABELS concurrency)
 lauv_add_lauvsimd_test(lauvsimd_realtime_refusal_test SOURCES lauvsimd_realtime_refusal_test.cpp
   LIBS nlohmann_json::nlohmann_json)
+# Over loopback DDS, from the test process: topics, noise, validity, failsafe,
+# rejected commands, recordings (each test its own domain id).
+lauv_add_lauvsimd_test(lauvsimd_dds_test SOURCES lauvsimd_dds_test.cpp
+  LIBS lauv::dds lauv::recording)
