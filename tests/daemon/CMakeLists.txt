@@ -29,3 +29,9 @@ lauv_add_lauvsimd_test(lauvsimd_realtime_refusal_test SOURCES lauvsimd_realtime_
 # rejected commands, recordings (each test its own domain id).
 lauv_add_lauvsimd_test(lauvsimd_dds_test SOURCES lauvsimd_dds_test.cpp
   LIBS lauv::dds lauv::recording)
+# The example controller and the simulator, two processes in lock-step.
+lauv_add_lauvsimd_test(lauvsimd_autopilot_test SOURCES lauvsimd_autopilot_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(lauvsimd_autopilot_test PRIVATE
+  AUTOPILOT_EXE="$<TARGET_FILE:lauvsim-autopilot>")
+add_dependencies(lauvsimd_autopilot_test lauvsim-autopilot)
