@@ -175,8 +175,11 @@ void CommandReceiver::take_acks(platform::MonotonicTime now) {
       if (r == AckResult::kLeft)
         spdlog::info("lock-step: controller {} has left at tick {}", who, lockstep_->awaited());
       if (r == AckResult::kUnknownController) {
-        rejections_->reject(dds::topic::kLockstepAck, Rejection::kWrongVehicle,
-                            "controller '" + who + "' is not in lockstep.controllers", now);
+        if (unknown_controllers_.insert(who).second)
+          spdlog::warn(
+              "lock-step: acknowledgement from '{}', which is not in "
+              "lockstep.controllers ({}): ignored",
+              who, join(config_.lockstep.controllers));
       } else if (r == AckResult::kFromTheFuture) {
         spdlog::error("lock-step: {} acknowledged tick {} before it was published (awaited {})",
                       who, a[i].tick, lockstep_->awaited());

@@ -71,7 +71,8 @@ std::int64_t max_ticks_of(const DaemonConfig& c) {
   return std::llround(c.duration * 1e9 / static_cast<double>(c.loop.period.count()));
 }
 
-void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns) {
+void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns,
+                    const std::vector<VehicleConfig>& vehicles) {
   const double t = static_cast<double>(e.a * period_ns) * 1e-9;
   switch (e.kind) {
     case LoopLogKind::kOverrun:
@@ -91,9 +92,12 @@ void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns) {
       break;
     case LoopLogKind::kFailsafe:
       spdlog::warn(
-          "vehicle {}: actuator commands stopped at t={:.2f}s: failsafe engaged (thrust 0, fins "
+          "{}: actuator commands stopped at t={:.2f}s: failsafe engaged (thrust 0, fins "
           "neutral) until the next command",
-          e.b, t);
+          e.b >= 0 && static_cast<std::size_t>(e.b) < vehicles.size()
+              ? vehicles[static_cast<std::size_t>(e.b)].name
+              : std::to_string(e.b),
+          t);
       break;
     case LoopLogKind::kSamplesDropped:
       spdlog::error("tick {}: the DDS publisher queue is full: {} driver sample(s) dropped so far",
@@ -113,8 +117,13 @@ void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns) {
 class OutputPump {
  public:
   OutputPump(LoopLog& log, platform::SpscQueue<TruthSample>* truth, TraceWriter* trace,
-             const LoopControl& control, std::int64_t period_ns)
-      : log_(log), truth_(truth), trace_(trace), control_(control), period_ns_(period_ns) {}
+             const LoopControl& control, const DaemonConfig& config)
+      : log_(log),
+        truth_(truth),
+        trace_(trace),
+        control_(control),
+        period_ns_(config.loop.period.count()),
+        vehicles_(config.vehicles) {}
 
   void run() {
     for (;;) {
@@ -141,7 +150,7 @@ class OutputPump {
     bool any = false;
     LoopLogEvent e;
     while (log_.pop(e)) {
-      log_loop_event(e, period_ns_);
+      log_loop_event(e, period_ns_, vehicles_);
       any = true;
     }
     if (truth_) {
@@ -165,13 +174,28 @@ class OutputPump {
   TraceWriter* trace_;
   const LoopControl& control_;
   std::int64_t period_ns_;
+  const std::vector<VehicleConfig>& vehicles_;
   bool failed_ = false;
   bool write_error_reported_ = false;
 };
 
+nlohmann::json dds_json(const DdsInterface& dds, const Simulation& sim) {
+  const PublisherStats& p = dds.publisher_stats();
+  std::uint64_t written = 0;
+  for (auto n : p.written)
+    written += n;
+  return {{"samples_written", written},
+          {"write_errors", p.write_errors},
+          {"max_backlog", p.max_backlog},
+          {"samples_refused_by_queue", sim.samples_refused()},
+          {"commands_accepted", dds.commands_accepted()},
+          {"commands_rejected", dds.commands_rejected()},
+          {"commands_dropped", dds.commands_dropped()}};
+}
+
 void print_summary(std::FILE* out, const DaemonConfig& c, const Simulation& sim,
-                   const TelemetrySnapshot& t, const LoopControl& control,
-                   const TraceWriter* trace) {
+                   const TelemetrySnapshot& t, const LoopControl& control, const TraceWriter* trace,
+                   const DdsInterface* dds) {
   std::fprintf(out,
                "lauvsimd summary: mode %s, %d vehicle(s), %lld ticks, sim %.3f s, wall %.3f s, "
                "real-time factor %.2f\n",
@@ -207,6 +231,18 @@ void print_summary(std::FILE* out, const DaemonConfig& c, const Simulation& sim,
                  static_cast<long long>(control.trace_dropped.load()),
                  static_cast<long long>(trace->failed_rows()));
   }
+  if (dds) {
+    const nlohmann::json j = dds_json(*dds, sim);
+    std::fprintf(out,
+                 "  DDS (domain %u): %llu samples written, %llu write errors, %lld refused by a "
+                 "full queue; commands %llu accepted, %llu rejected, %llu dropped\n",
+                 c.dds.domain, j["samples_written"].get<unsigned long long>(),
+                 j["write_errors"].get<unsigned long long>(),
+                 j["samples_refused_by_queue"].get<long long>(),
+                 j["commands_accepted"].get<unsigned long long>(),
+                 j["commands_rejected"].get<unsigned long long>(),
+                 j["commands_dropped"].get<unsigned long long>());
+  }
   for (int v = 0; v < sim.vehicle_count(); ++v) {
     const TruthSample s = sim.truth(v);
     std::fprintf(
@@ -222,7 +258,8 @@ void print_summary(std::FILE* out, const DaemonConfig& c, const Simulation& sim,
 
 nlohmann::json summary_json(const DaemonConfig& c, const Simulation& sim,
                             const TelemetrySnapshot& t, const LoopControl& control,
-                            const RealtimeReport& rt, const TraceWriter* trace) {
+                            const RealtimeReport& rt, const TraceWriter* trace,
+                            const DdsInterface* dds) {
   nlohmann::json vehicles = nlohmann::json::array();
   for (int v = 0; v < sim.vehicle_count(); ++v) {
     const TruthSample s = sim.truth(v);
@@ -257,6 +294,7 @@ nlohmann::json summary_json(const DaemonConfig& c, const Simulation& sim,
           {"trace_rows", trace ? trace->rows() : 0},
           {"trace_dropped", control.trace_dropped.load()},
           {"commands_applied", sim.commands_applied()},
+          {"dds", dds ? dds_json(*dds, sim) : nlohmann::json(nullptr)},
           {"vehicles", vehicles}};
 }
 
@@ -404,8 +442,11 @@ int run_daemon(const DaemonOptions& options) {
       config, *sim, control,
       LoopChannels{&samples, truth.get(), &commands, &loop_log, &gate, outgoing_sink.get()},
       max_ticks_of(config));
-  OutputPump pump(loop_log, truth.get(), trace.get(), control, config.loop.period.count());
-  std::thread output([&pump] { pump.run(); });
+  OutputPump pump(loop_log, truth.get(), trace.get(), control, config);
+  std::thread output([&pump] {
+    pthread_setname_np(pthread_self(), "lauvsim-output");
+    pump.run();
+  });
 
   Telemetry telemetry(config.loop.period);
   telemetry.start(MonotonicClock::now());
@@ -531,10 +572,10 @@ int run_daemon(const DaemonOptions& options) {
   telemetry.count_dropped(control.samples_dropped.exchange(0));
   const TelemetrySnapshot total = telemetry.total(sim->sim_time_ns(), MonotonicClock::now());
   spdlog::info("finished: {}", total.status_line());
-  print_summary(stdout, config, *sim, total, control, trace.get());
+  print_summary(stdout, config, *sim, total, control, trace.get(), dds.get());
   if (!options.json_summary.empty()) {
     std::ofstream f(options.json_summary);
-    f << summary_json(config, *sim, total, control, rt, trace.get()).dump(2) << "\n";
+    f << summary_json(config, *sim, total, control, rt, trace.get(), dds.get()).dump(2) << "\n";
     f.close();  // errors of the final flush show only here
     if (!f) {
       spdlog::error("cannot write the JSON summary '{}'", options.json_summary.string());

@@ -1,5 +1,7 @@
 #include "lauv/daemon/dds_interface.hpp"
 
+#include <pthread.h>
+
 #include "lauv/dds/topics.hpp"
 #include "lauv/drivers/outgoing_sample.hpp"
 
@@ -35,8 +37,15 @@ DdsInterface::~DdsInterface() {
 }
 
 void DdsInterface::start(const std::atomic<bool>& loop_finished) {
-  publisher_thread_ = std::thread([this, &loop_finished] { publisher_.run(loop_finished); });
-  receiver_thread_ = std::thread([this] { receiver_.run(); });
+  // Named, so that per-thread CPU (top -H, /proc/PID/task) tells them apart.
+  publisher_thread_ = std::thread([this, &loop_finished] {
+    pthread_setname_np(pthread_self(), "lauvsim-dds-pub");
+    publisher_.run(loop_finished);
+  });
+  receiver_thread_ = std::thread([this] {
+    pthread_setname_np(pthread_self(), "lauvsim-dds-rx");
+    receiver_.run();
+  });
 }
 
 void DdsInterface::join() {

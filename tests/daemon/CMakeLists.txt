@@ -6,6 +6,8 @@ lauv_add_test(daemon_lockstep_test SOURCES lockstep_test.cpp LIBS lauv::daemon
   LABELS concurrency)
 lauv_add_test(daemon_loop_runner_test SOURCES loop_runner_test.cpp LIBS lauv::daemon
   LABELS concurrency)
+lauv_add_test(daemon_lockstep_coordinator_test SOURCES lockstep_coordinator_test.cpp
+  LIBS lauv::daemon)
 
 # Integration tests: run the real lauvsimd binary (fork/exec, output captured
 # to files, every wait with a timeout). Those that drive its threads with

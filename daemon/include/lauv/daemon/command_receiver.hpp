@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,7 @@ class CommandReceiver {
   std::atomic<bool> lockstep_failed_{false};
   std::atomic<bool> controllers_left_{false};
   platform::MonotonicTime next_wait_report_{};
+  std::set<std::string> unknown_controllers_;  // each reported once
 };
 
 }  // namespace lauv::daemon

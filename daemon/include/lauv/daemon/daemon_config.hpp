@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lauv/dds/domain.hpp"
 #include "lauv/drivers/actuator_drivers.hpp"
 #include "lauv/drivers/device_profile.hpp"
 #include "lauv/drivers/geodetic.hpp"
@@ -81,7 +82,7 @@ struct TelemetryConfig {
 /// simulator's own topics (device rates are in each vehicle's device file).
 struct DdsConfig {
   bool enabled = true;
-  std::uint32_t domain = 73;      // this project's default: not 0, which other DDS users share
+  std::uint32_t domain = dds::kDefaultDomain;
   std::filesystem::path profile;  // Cyclone XML; empty: built-in loopback (lo, no multicast)
   double truth_rate_hz = 10.0;    // ground truth, per vehicle (must divide the tick rate)
   double clock_rate_hz = 10.0;    // sim clock outside lock-step (every tick in lock-step)

@@ -14,8 +14,12 @@
 
 namespace lauv::dds {
 
+/// lauvsim's default DDS domain (the daemon's and its tools'): not 0, which
+/// every other DDS application on a machine shares by default.
+inline constexpr std::uint32_t kDefaultDomain = 73;
+
 struct DomainConfig {
-  std::uint32_t domain_id = 0;
+  std::uint32_t domain_id = kDefaultDomain;
   /// Cyclone XML profile file; empty: the built-in loopback profile below.
   std::filesystem::path profile;
   // Built-in profile:

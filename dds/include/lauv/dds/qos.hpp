@@ -5,7 +5,10 @@
 //            in lock-step runs, where every sample must arrive for the run to
 //            be reproducible, even at a reader that matched a moment late);
 //   command  reliable, keep-last 1, volatile, with a deadline: only the latest
-//            command matters, and a missed deadline is what the failsafe is for;
+//            command matters (a burst is collapsed to its last), and the
+//            deadline states the rate a controller promises (the failsafe
+//            itself is the actuator drivers' sim-time timeout); a writer
+//            must offer a deadline at least this tight to match;
 //   latched  reliable, keep-last 1, transient-local: clock, status and
 //            configuration-like topics a late joiner must see at once;
 //   protocol reliable, keep-last 64, volatile: lock-step acknowledgements,

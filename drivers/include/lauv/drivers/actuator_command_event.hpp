@@ -11,8 +11,11 @@
 namespace lauv::drivers {
 
 struct ActuatorCommandEvent {
-  std::int64_t sim_time_ns = 0;  // applied at the first tick boundary at or after it
-  int vehicle = 0;               // index in the configuration's vehicle list
+  // Scenario commands: applied at the first tick boundary at or after it.
+  // Commands from DDS: the sim time the controller decided at; they are
+  // applied at the next tick boundary after their arrival.
+  std::int64_t sim_time_ns = 0;
+  int vehicle = 0;  // index in the configuration's vehicle list
   bool has_thruster = false;
   double thruster = 0.0;  // [-1, 1]
   bool has_fins = false;
