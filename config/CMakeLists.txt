@@ -3,6 +3,7 @@
 #   <sysconfdir>/lauvsim/lauvsimd.yaml       (/etc/lauvsim/ for the prefix /usr)
 #   <sysconfdir>/lauvsim/vehicles/lauv.yaml  (lauvsimd.yaml names it relative to itself)
 #   <sysconfdir>/lauvsim/devices/lauv.yaml   (the LAUV's sensor and actuator driver profiles)
+#   <sysconfdir>/lauvsim/cyclonedds/*.xml    (Cyclone DDS profiles for dds.profile)
 #   <datadir>/lauvsim/scenarios/*.yaml       (/usr/share/lauvsim/scenarios/)
 include(${PROJECT_SOURCE_DIR}/cmake/lauv_install_dirs.cmake)
 
@@ -15,6 +16,8 @@ install(DIRECTORY vehicles/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/vehicles
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY devices/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/devices
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml" PATTERN "*.hist")
+install(DIRECTORY cyclonedds/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/cyclonedds
+  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.xml")
 install(DIRECTORY scenarios/ DESTINATION ${LAUV_INSTALL_SCENARIODIR}
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
 # lauvsim-autopilot's example missions: <datadir>/lauvsim/missions/*.yaml

@@ -367,6 +367,21 @@ TEST_F(LauvsimdDds, BadCommandsAreRejectedAndCountedWhileTheDaemonRuns) {
   EXPECT_LE(lines, 12u) << err;  // not one per command of the flood
 }
 
+// The shipped vehicle-local profile, named in dds.profile, is the loopback
+// set-up too: a reader with the built-in profile hears the daemon.
+TEST_F(LauvsimdDds, RunsWithTheShippedVehicleLocalProfile) {
+  constexpr int kDomain = 107;
+  dds::Participant p(test_domain(kDomain));
+  Collector<lauv_msg_SimClock> clock(p, "lauvsim/clock", dds::StreamKind::kLatched);
+  const std::string text =
+      replace_once(config(kDomain, 1.0), "  # profile: cyclonedds/vehicle-local.xml",
+                   "  profile: " LAUV_SOURCE_DIR "/config/cyclonedds/vehicle-local.xml");
+  auto d = start(text);
+  EXPECT_TRUE(eventually([&] { return clock.size() >= 3; }, 30s)) << d->err();
+  EXPECT_TRUE(d->wait_for_log("vehicle-local.xml")) << d->err();
+  stop_and_expect_exit_0(*d);
+}
+
 // SIGKILL while recording: the file is readable up to its last flushed chunk.
 TEST_F(LauvsimdDds, AKilledDaemonLeavesAReadableRecording) {
   constexpr int kDomain = 106;
