@@ -367,6 +367,22 @@ TEST_F(LauvsimdDds, BadCommandsAreRejectedAndCountedWhileTheDaemonRuns) {
   EXPECT_LE(lines, 12u) << err;  // not one per command of the flood
 }
 
+// A configured controller that never shows up: the lock-step run stops with
+// exit 1 once the start timeout has passed, naming who it waited for.
+TEST_F(LauvsimdDds, LockstepNamesTheControllerThatIsLate) {
+  constexpr int kDomain = 108;
+  std::string text = set_key(config(kDomain, 0.0), "mode:", "lockstep");
+  text = set_key(text, "  controllers:", "[ghost]");
+  text = set_key(text, "  start_timeout_s:", "1.5");
+  auto d = start(text);
+  const auto s = d->wait(30s);
+  ASSERT_TRUE(s) << "lauvsimd did not stop";
+  EXPECT_TRUE(s->exited && s->code == 1) << s->describe();
+  EXPECT_NE(d->err().find("tick 0 not acknowledged within 1.5 s by: ghost (not registered)"),
+            std::string::npos)
+      << d->err();
+}
+
 // The shipped vehicle-local profile, named in dds.profile, is the loopback
 // set-up too: a reader with the built-in profile hears the daemon.
 TEST_F(LauvsimdDds, RunsWithTheShippedVehicleLocalProfile) {

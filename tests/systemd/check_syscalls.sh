@@ -55,12 +55,12 @@ listener=$!
 for _ in $(seq 50); do [[ -S $tmp/notify ]] && break; sleep 0.1; done
 
 # The configuration with the loop pinned, so sched_setaffinity is traced too.
-cp -r "$(dirname "$config")/vehicles" "$tmp/"
+cp -r "$(dirname "$config")/vehicles" "$(dirname "$config")/devices" "$tmp/"
 sed 's/^\( *\)# cpus: \[1\]/\1cpus: [0]/' "$config" >"$tmp/lauvsimd.yaml"
 grep -q '^ *cpus: \[0\]' "$tmp/lauvsimd.yaml" || { echo "FAIL: cannot pin the loop in a copy of $config"; exit 1; }
 
 NOTIFY_SOCKET=$tmp/notify WATCHDOG_USEC=400000 JOURNAL_STREAM=0:0 \
-  strace -f -qq -o "$tmp/strace" "$binary" --config "$tmp/lauvsimd.yaml" --duration 0 \
+  strace -f -qq -o "$tmp/strace" "$binary" --config "$tmp/lauvsimd.yaml" --duration 0 --domain 202 \
   --trace "$tmp/trace.csv" --json-summary "$tmp/summary.json" >"$tmp/daemon.log" 2>&1 &
 tracer=$!
 daemon=

@@ -28,7 +28,7 @@ trap 'rm -rf "$tmp"' EXIT
 chmod 0755 "$tmp"
 mkdir -m 1777 "$tmp/out"
 cp "$binary" "$tmp/lauvsimd"
-cp -r "$config_dir/vehicles" "$tmp/"
+cp -r "$config_dir/vehicles" "$config_dir/devices" "$tmp/"
 sed 's/^\( *realtime:\) *degrade/\1 required/' "$config_dir/lauvsimd.yaml" >"$tmp/lauvsimd.yaml"
 grep -q '^ *realtime: required' "$tmp/lauvsimd.yaml" || { echo "FAIL: cannot set loop.realtime: required"; exit 1; }
 chmod -R a+rX "$tmp"
@@ -36,7 +36,7 @@ chmod -R a+rX "$tmp"
 nobody=65534
 drop=(setpriv --reuid=$nobody --regid=$nobody --clear-groups --inh-caps=-all --bounding-set=-all
   --no-new-privs --)
-daemon=("$tmp/lauvsimd" --config "$tmp/lauvsimd.yaml" --duration 0.5)
+daemon=("$tmp/lauvsimd" --config "$tmp/lauvsimd.yaml" --duration 0.5 --domain 201)  # its own DDS domain
 
 # run NAME EXPECTED_EXIT PRLIMIT_OPTIONS... -- [WRAPPER...]
 run() {
