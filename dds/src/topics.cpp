@@ -10,8 +10,8 @@ namespace {
 using D = Direction;
 using K = StreamKind;
 
-std::array<TopicSpec, 14> make_catalogue() {
-  std::array<TopicSpec, 14> c{{
+std::array<TopicSpec, 15> make_catalogue() {
+  std::array<TopicSpec, 15> c{{
       {topic::kImu, MessageType<lauv_msg_Imu>::idl_name, &lauv_msg_Imu_desc, K::kSensor,
        D::kDaemonPublishes, true},
       {topic::kDepth, MessageType<lauv_msg_DepthSensor>::idl_name, &lauv_msg_DepthSensor_desc,
@@ -40,12 +40,14 @@ std::array<TopicSpec, 14> make_catalogue() {
        K::kProtocol, D::kDaemonSubscribes, false},
       {topic::kTelemetry, MessageType<lauv_msg_DaemonTelemetry>::idl_name,
        &lauv_msg_DaemonTelemetry_desc, K::kLatched, D::kDaemonPublishes, false},
+      {topic::kAbort, MessageType<lauv_msg_Abort>::idl_name, &lauv_msg_Abort_desc, K::kLatched,
+       D::kDaemonSubscribes, true},
   }};
   return c;
 }
 
-const std::array<TopicSpec, 14>& catalogue() {
-  static const std::array<TopicSpec, 14> c = make_catalogue();
+const std::array<TopicSpec, 15>& catalogue() {
+  static const std::array<TopicSpec, 15> c = make_catalogue();
   return c;
 }
 

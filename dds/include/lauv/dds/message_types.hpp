@@ -37,6 +37,7 @@ LAUV_DDS_MESSAGE_TYPE(lauv_msg_GroundTruth, "lauv::msg::GroundTruth");
 LAUV_DDS_MESSAGE_TYPE(lauv_msg_SimClock, "lauv::msg::SimClock");
 LAUV_DDS_MESSAGE_TYPE(lauv_msg_LockstepAck, "lauv::msg::LockstepAck");
 LAUV_DDS_MESSAGE_TYPE(lauv_msg_DaemonTelemetry, "lauv::msg::DaemonTelemetry");
+LAUV_DDS_MESSAGE_TYPE(lauv_msg_Abort, "lauv::msg::Abort");
 
 #undef LAUV_DDS_MESSAGE_TYPE
 

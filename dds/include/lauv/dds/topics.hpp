@@ -47,6 +47,7 @@ inline constexpr const char* kGroundTruth = "truth";
 inline constexpr const char* kClock = "lauvsim/clock";
 inline constexpr const char* kLockstepAck = "lauvsim/lockstep/ack";
 inline constexpr const char* kTelemetry = "lauvsim/telemetry";
+inline constexpr const char* kAbort = "abort";  // the operator's abort, from the shore
 }  // namespace topic
 
 /// "<vehicle>/<name>" (the per-vehicle form).
