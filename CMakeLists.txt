@@ -35,6 +35,7 @@ add_subdirectory(recording)  # MCAP recordings of the DDS traffic
 add_subdirectory(drivers)
 add_subdirectory(daemon)
 add_subdirectory(tools)
+add_subdirectory(rt_tests)  # real-time measurement programs (docs/realtime.md)
 add_subdirectory(config)   # installs the default configuration and scenarios
 add_subdirectory(systemd)  # installs the unit and its companions
 

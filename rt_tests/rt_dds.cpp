@@ -1,0 +1,315 @@
+// lauvsim-rt-dds: lauvsimd (the built binary, mode realtime, its own domain)
+// publishing, this process subscribed to every sensor topic of lauv_1, and
+// per topic: the end-to-end latency (CLOCK_REALTIME at reception minus
+// header.wall_time_ns, set when the daemon's publisher wrote it), the jitter
+// |inter-arrival time - nominal period| (nominal period: the topic's sim-time
+// step between consecutive samples) and the loss (gaps in header.seq). Then
+// the baseline of the same machine: ddsperf ping/pong through the loopback
+// profile (config/cyclonedds/vehicle-local.xml), one-way = round trip / 2.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "lauv/dds/endpoint.hpp"
+#include "lauv/dds/message_types.hpp"
+#include "lauv/dds/topics.hpp"
+#include "lauv/rt_tests/stats.hpp"
+
+extern char** environ;
+
+namespace {
+
+using namespace lauv;
+
+std::int64_t realtime_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_REALTIME, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+struct Arrival {
+  std::int64_t received_ns, written_ns, sim_ns;
+  std::uint64_t seq;
+};
+
+// One reader and what it received.
+struct TopicProbe {
+  std::string name;
+  std::function<int(std::vector<Arrival>&)> drain;  // takes what is there, returns how many
+  dds_entity_t handle = 0;
+  std::vector<Arrival> arrivals;
+};
+
+template <class T>
+std::unique_ptr<TopicProbe> probe(const dds::Participant& p, const std::string& vehicle,
+                                  const char* name) {
+  auto reader = std::make_shared<dds::Reader<T>>(p, vehicle + "/" + name, dds::StreamKind::kSensor);
+  auto t = std::make_unique<TopicProbe>();
+  t->name = name;
+  t->handle = reader->handle();
+  t->drain = [reader](std::vector<Arrival>& out) {
+    T buf[32];
+    int total = 0;
+    for (int n; (n = reader->take(buf)) > 0;) {
+      const std::int64_t now = realtime_ns();
+      for (int i = 0; i < n; ++i)
+        out.push_back(
+            {now, buf[i].header.wall_time_ns, buf[i].header.sim_time_ns, buf[i].header.seq});
+      total += n;
+    }
+    return total;
+  };
+  return t;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos)
+    throw std::runtime_error("config/lauvsimd.yaml: '" + from + "' not found");
+  return text.replace(at, from.size(), to);
+}
+
+pid_t spawn(std::vector<std::string> args, const std::string& out_file,
+            const std::vector<std::string>& extra_env = {}) {
+  std::vector<char*> argv;
+  for (auto& a : args)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<std::string> env_store;
+  for (char** e = environ; *e; ++e)
+    env_store.emplace_back(*e);
+  env_store.insert(env_store.end(), extra_env.begin(), extra_env.end());
+  std::vector<char*> envp;
+  for (auto& e : env_store)
+    envp.push_back(e.data());
+  envp.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0)
+    return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+nlohmann::json topic_figures(const TopicProbe& t) {
+  std::vector<Arrival> a = t.arrivals;
+  std::sort(a.begin(), a.end(), [](const Arrival& x, const Arrival& y) { return x.seq < y.seq; });
+  std::vector<double> latency, jitter, steps;
+  std::uint64_t lost = 0;
+  for (const Arrival& x : a)
+    latency.push_back(static_cast<double>(x.received_ns - x.written_ns) * 1e-3);
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    if (a[i].seq > a[i - 1].seq + 1)
+      lost += a[i].seq - a[i - 1].seq - 1;
+    if (a[i].seq == a[i - 1].seq + 1)
+      steps.push_back(static_cast<double>(a[i].sim_ns - a[i - 1].sim_ns));
+  }
+  double period_ns = 0;
+  if (!steps.empty()) {
+    std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
+                     steps.end());
+    period_ns = steps[steps.size() / 2];
+  }
+  for (std::size_t i = 1; i < a.size() && period_ns > 0; ++i) {
+    if (a[i].seq != a[i - 1].seq + 1)
+      continue;
+    const double inter = static_cast<double>(a[i].received_ns - a[i - 1].received_ns);
+    jitter.push_back(std::abs(inter - period_ns) * 1e-3);
+  }
+  return {{"samples", a.size()},
+          {"rate_hz", period_ns > 0 ? 1e9 / period_ns : 0.0},
+          {"latency", rt_tests::stats_of_samples(latency).to_json()},
+          {"jitter", rt_tests::stats_of_samples(jitter).to_json()},
+          {"lost", lost}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lauvsimd's DDS latency, jitter and loss per sensor topic, against ddsperf"};
+  int duration = 10, domain = 151, perf_domain = 152;
+  std::string json_path, lauvsimd = LAUVSIMD_PATH, samples_path;
+  app.add_option("--duration", duration, "seconds of each measurement")
+      ->check(CLI::Range(2, 86400));
+  app.add_option("--domain", domain, "DDS domain of lauvsimd")->check(CLI::Range(0, 232));
+  app.add_option("--ddsperf-domain", perf_domain, "DDS domain of ddsperf")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--lauvsimd", lauvsimd, "the daemon binary");
+  app.add_option("--json", json_path, "write the figures as JSON");
+  app.add_option("--latencies", samples_path, "write every latency (topic us) to this file");
+  CLI11_PARSE(app, argc, argv);
+
+  char dir[] = "/tmp/lauvsim-rt-dds-XXXXXX";
+  if (!mkdtemp(dir)) {
+    std::fprintf(stderr, "cannot create a temporary folder\n");
+    return 1;
+  }
+  const std::string cfg_dir = LAUV_SOURCE_DIR "/config/";
+  std::string text = read_text(cfg_dir + "lauvsimd.yaml");
+  try {
+    text = replace_once(text, "vehicle_file: vehicles/lauv.yaml",
+                        "vehicle_file: " + cfg_dir + "vehicles/lauv.yaml");
+    text = replace_once(text, "devices: devices/lauv.yaml",
+                        "devices: " + cfg_dir + "devices/lauv.yaml");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lauvsim-rt-dds: %s\n", e.what());
+    return 1;
+  }
+  const std::string cfg = std::string(dir) + "/lauvsimd.yaml";
+  std::ofstream(cfg) << text;
+
+  dds::DomainConfig dc;
+  dc.domain_id = static_cast<std::uint32_t>(domain);
+  std::vector<std::unique_ptr<TopicProbe>> topics;
+  std::unique_ptr<dds::Participant> participant;
+  try {
+    participant = std::make_unique<dds::Participant>(dc);
+    const dds::Participant& p = *participant;
+    topics.push_back(probe<lauv_msg_Imu>(p, "lauv_1", dds::topic::kImu));
+    topics.push_back(probe<lauv_msg_DepthSensor>(p, "lauv_1", dds::topic::kDepth));
+    topics.push_back(probe<lauv_msg_Gps>(p, "lauv_1", dds::topic::kGps));
+    topics.push_back(probe<lauv_msg_LblRange>(p, "lauv_1", dds::topic::kLbl));
+    topics.push_back(probe<lauv_msg_Dvl>(p, "lauv_1", dds::topic::kDvl));
+    topics.push_back(probe<lauv_msg_Altimeter>(p, "lauv_1", dds::topic::kAltimeter));
+    topics.push_back(probe<lauv_msg_ThrusterState>(p, "lauv_1", dds::topic::kThrusterState));
+    topics.push_back(probe<lauv_msg_FinState>(p, "lauv_1", dds::topic::kFinState));
+    topics.push_back(probe<lauv_msg_GroundTruth>(p, "lauv_1", dds::topic::kGroundTruth));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lauvsim-rt-dds: DDS: %s\n", e.what());
+    return 1;
+  }
+  dds::WaitSet ws(*participant);
+  for (auto& t : topics)
+    ws.attach(t->handle);
+  std::atomic<bool> stop{false};
+  std::thread collector([&] {
+    while (!stop.load()) {
+      ws.wait(std::chrono::milliseconds(50));
+      for (auto& t : topics)
+        t->drain(t->arrivals);
+    }
+  });
+
+  const std::string daemon_log = std::string(dir) + "/lauvsimd.log";
+  const pid_t daemon = spawn({lauvsimd, "--config", cfg, "--mode", "realtime", "--duration",
+                              std::to_string(duration), "--domain", std::to_string(domain)},
+                             daemon_log);
+  int daemon_rc = daemon > 0 ? wait_exit(daemon) : -1;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last samples
+  stop.store(true);
+  ws.wake();
+  collector.join();
+  if (daemon_rc != 0)
+    std::printf("lauvsimd FAILED (exit %d): %s\n", daemon_rc,
+                read_text(daemon_log).substr(0, 2000).c_str());
+
+  nlohmann::json j;
+  j["config"] = {{"duration_s", duration}, {"domain", domain}, {"lauvsimd", lauvsimd}};
+  j["lauvsimd_exit"] = daemon_rc;
+  j["jitter_definition"] =
+      "|inter-arrival time - nominal period| of consecutive samples (seq+1), us";
+  std::ofstream lat;
+  if (!samples_path.empty())
+    lat.open(samples_path);
+  std::printf("%-16s %7s %7s %5s  latency us: %7s %7s %7s %8s   jitter us: %7s %8s\n", "topic",
+              "samples", "Hz", "lost", "p50", "p99", "p99.9", "max", "p99", "max");
+  for (const auto& t : topics) {
+    const nlohmann::json f = topic_figures(*t);
+    j["topics"][t->name] = f;
+    const auto& l = f["latency"];
+    const auto& jt = f["jitter"];
+    std::printf("%-16s %7zu %7.1f %5llu  %19.1f %7.1f %7.1f %8.1f   %18.1f %8.1f\n",
+                t->name.c_str(), t->arrivals.size(), f["rate_hz"].get<double>(),
+                static_cast<unsigned long long>(f["lost"].get<std::uint64_t>()),
+                l["p50"].get<double>(), l["p99"].get<double>(), l["p999"].get<double>(),
+                l["max"].get<double>(), jt["p99"].get<double>(), jt["max"].get<double>());
+    if (lat)
+      for (const Arrival& a : t->arrivals)
+        lat << t->name << " " << static_cast<double>(a.received_ns - a.written_ns) * 1e-3 << "\n";
+  }
+
+  // Baseline: ddsperf ping/pong at the loop rate, loopback profile.
+  const std::string uri =
+      "CYCLONEDDS_URI=file://" LAUV_SOURCE_DIR "/config/cyclonedds/vehicle-local.xml";
+  const std::string pong_log = std::string(dir) + "/pong.log",
+                    ping_log = std::string(dir) + "/ping.log";
+  const std::string d = std::to_string(perf_domain);
+  const pid_t pong =
+      spawn({"ddsperf", "-D", std::to_string(duration + 2), "-i", d, "pong"}, pong_log, {uri});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const pid_t ping =
+      pong > 0 ? spawn({"ddsperf", "-D", std::to_string(duration), "-i", d, "ping", "100Hz"},
+                       ping_log, {uri})
+               : -1;
+  const int ping_rc = ping > 0 ? wait_exit(ping) : -1;
+  if (pong > 0) {
+    kill(pong, SIGTERM);
+    wait_exit(pong);
+  }
+  std::string error;
+  const auto rtt =
+      ping_rc == 0 ? rt_tests::parse_ddsperf_ping(read_text(ping_log), &error) : std::nullopt;
+  if (ping_rc != 0)
+    error = pong < 0 || ping < 0 ? "cannot run ddsperf (apt install cyclonedds-tools)"
+                                 : "ddsperf ping exit " + std::to_string(ping_rc) + ": " +
+                                       read_text(ping_log).substr(0, 500);
+  if (rtt) {
+    rt_tests::Stats one = *rtt;
+    for (double* v : {&one.min, &one.mean, &one.p50, &one.p99, &one.p999, &one.max})
+      *v /= 2;
+    j["ddsperf"] = one.to_json();
+    j["ddsperf_roundtrip"] = rtt->to_json();
+    j["ddsperf_note"] =
+        "one-way = round trip / 2; p99 and p999 are the largest per-second 99 % ddsperf prints";
+    std::printf(
+        "ddsperf one-way (RTT/2) us: samples %llu min %.1f mean %.1f p50 %.1f p99 %.1f max %.1f\n",
+        static_cast<unsigned long long>(one.samples), one.min, one.mean, one.p50, one.p99, one.max);
+  } else {
+    j["ddsperf"] = nullptr;
+    j["ddsperf_error"] = error;
+    std::printf("ddsperf: NOT MEASURED: %s\n", error.c_str());
+  }
+  for (const std::string& f : {cfg, daemon_log, pong_log, ping_log})
+    std::remove(f.c_str());
+  rmdir(dir);
+  if (!json_path.empty()) {
+    std::ofstream f(json_path);
+    f << j.dump(2) << "\n";
+    if (!f) {
+      std::fprintf(stderr, "cannot write %s\n", json_path.c_str());
+      return 1;
+    }
+  }
+  return daemon_rc == 0 ? 0 : 1;
+}
