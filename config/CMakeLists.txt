@@ -18,6 +18,9 @@ install(DIRECTORY devices/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/devices
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml" PATTERN "*.hist")
 install(DIRECTORY cyclonedds/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/cyclonedds
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.xml")
+# lauvsim-bridge's profiles: <sysconfdir>/lauvsim/bridge/*.yaml (they name ../cyclonedds/)
+install(DIRECTORY bridge/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/bridge
+  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY scenarios/ DESTINATION ${LAUV_INSTALL_SCENARIODIR}
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
 # lauvsim-autopilot's example missions: <datadir>/lauvsim/missions/*.yaml

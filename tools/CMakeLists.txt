@@ -1,3 +1,4 @@
 # tools/: command-line programs built on the libraries.
 add_subdirectory(lauvsim)
 add_subdirectory(lauvsim-autopilot)
+add_subdirectory(lauvsim-bridge)

@@ -1,0 +1,197 @@
+// lauvsim-bridge: forwards a configured set of topics from the vehicle's DDS
+// domain to a shore domain (and a short list back, the abort), each at most
+// at its rate, and reports the bytes per second it sends against the link's
+// budget (docs/shore.md).
+#include <signal.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <time.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "bridge.hpp"
+#include "bridge_config.hpp"
+
+namespace {
+
+using namespace lauv::bridge;
+using Clock = Bridge::Clock;
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
+
+struct Options {
+  std::string config;
+  std::optional<std::uint32_t> vehicle_domain, shore_domain;
+  std::optional<std::string> vehicle_profile, shore_profile, vehicle;
+  std::optional<double> budget, report_period;
+  std::string json_summary;
+  double duration_s = 0;
+};
+
+double total_rate(const std::vector<RouteStats>& stats, double window_s) {
+  std::uint64_t bytes = 0;
+  for (const RouteStats& s : stats)
+    bytes += s.window_bytes;
+  return static_cast<double>(bytes) / window_s;
+}
+
+// One line: the total, the budget, and every topic's share.
+void report(const std::vector<RouteStats>& stats, double window_s, double budget,
+            std::uint64_t& exceeded) {
+  const double total = total_rate(stats, window_s);
+  std::string line;
+  for (const RouteStats& s : stats) {
+    line += fmt::format(" {}{} {:.0f}", s.to == ToWhere::kShore ? ">" : "<", s.topic,
+                        static_cast<double>(s.window_bytes) / window_s);
+  }
+  spdlog::info("bridge: {:.0f} B/s payload (budget {:.0f} B/s):{}", total, budget, line);
+  if (budget > 0 && total > budget) {
+    ++exceeded;
+    spdlog::warn("bridge: budget exceeded: {:.0f} B/s > {:.0f} B/s over the last {:.1f} s", total,
+                 budget, window_s);
+  }
+}
+
+nlohmann::json summary(const BridgeConfig& c, const std::vector<RouteStats>& stats,
+                       double elapsed_s, std::uint64_t exceeded) {
+  nlohmann::json topics = nlohmann::json::array();
+  std::uint64_t bytes = 0;
+  for (const RouteStats& s : stats) {
+    bytes += s.bytes;
+    topics.push_back({{"topic", s.topic},
+                      {"direction", s.to == ToWhere::kShore ? "to_shore" : "to_vehicle"},
+                      {"rate_hz", s.rate_hz},
+                      {"received", s.received},
+                      {"sent", s.sent},
+                      {"bytes", s.bytes},
+                      {"sample_bytes", s.last_sample_bytes},
+                      {"bytes_per_s", elapsed_s > 0 ? static_cast<double>(s.bytes) / elapsed_s : 0},
+                      {"write_errors", s.write_errors}});
+  }
+  return {{"vehicle_domain", c.vehicle_side.domain_id},
+          {"shore_domain", c.shore_side.domain_id},
+          {"elapsed_s", elapsed_s},
+          {"budget_bytes_per_s", c.budget_bytes_per_s},
+          {"bytes_per_s", elapsed_s > 0 ? static_cast<double>(bytes) / elapsed_s : 0},
+          {"budget_exceeded_reports", exceeded},
+          {"topics", topics}};
+}
+
+int run(const Options& o) {
+  BridgeConfig c = load_config(o.config);
+  if (o.vehicle) {
+    c.vehicle = *o.vehicle;
+    for (Route& r : c.routes)
+      r.topic = lauv::dds::topic_name(*r.spec, c.vehicle);
+  }
+  if (o.vehicle_domain)
+    c.vehicle_side.domain_id = *o.vehicle_domain;
+  if (o.shore_domain)
+    c.shore_side.domain_id = *o.shore_domain;
+  if (o.vehicle_profile)
+    c.vehicle_side.profile = *o.vehicle_profile;
+  if (o.shore_profile)
+    c.shore_side.profile = *o.shore_profile;
+  if (o.budget)
+    c.budget_bytes_per_s = *o.budget;
+  if (o.report_period)
+    c.report_period_s = *o.report_period;
+  validate(c);
+
+  Bridge bridge(c);
+  spdlog::info(
+      "bridge: vehicle domain {} ({}), shore domain {} ({}), {} topics, budget {:.0f} B/s",
+      c.vehicle_side.domain_id,
+      c.vehicle_side.profile.empty() ? "built-in loopback" : c.vehicle_side.profile.string(),
+      c.shore_side.domain_id,
+      c.shore_side.profile.empty() ? "built-in loopback" : c.shore_side.profile.string(),
+      c.routes.size(), c.budget_bytes_per_s);
+
+  const auto start = Clock::now();
+  const auto report_period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c.report_period_s));
+  auto next_report = start + report_period;
+  std::uint64_t exceeded = 0;
+  // 100 Hz polling: fine against rates of a few Hz, and it never waits on DDS.
+  constexpr auto kPoll = std::chrono::milliseconds(10);
+  auto next = start;
+  while (!g_stop.load()) {
+    const auto now = Clock::now();
+    bridge.poll(now);
+    if (now >= next_report) {
+      report(bridge.stats(),
+             std::chrono::duration<double>(now - (next_report - report_period)).count(),
+             c.budget_bytes_per_s, exceeded);
+      bridge.reset_window();
+      next_report += report_period;
+    }
+    if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s))
+      break;
+    next += kPoll;
+    if (next < now)
+      next = now;
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(next.time_since_epoch());
+    timespec ts{static_cast<time_t>(ns.count() / 1'000'000'000),
+                static_cast<long>(ns.count() % 1'000'000'000)};
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+  }
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  const nlohmann::json j = summary(c, bridge.stats(), elapsed, exceeded);
+  spdlog::info("bridge: stopped after {:.1f} s, {:.0f} B/s payload on average", elapsed,
+               j["bytes_per_s"].get<double>());
+  if (!o.json_summary.empty()) {
+    std::ofstream f(o.json_summary);
+    f << j.dump(2) << "\n";
+    if (!f) {
+      spdlog::error("bridge: cannot write the summary '{}'", o.json_summary);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lauvsim-bridge: forwards vehicle topics to a shore DDS domain, rate-limited"};
+  Options o;
+  app.add_option("--config", o.config, "bridge configuration (config/bridge/shore-link.yaml)")
+      ->required();
+  app.add_option("--vehicle", o.vehicle, "vehicle name (replaces the file's)");
+  app.add_option("--vehicle-domain", o.vehicle_domain, "the daemon's DDS domain id");
+  app.add_option("--shore-domain", o.shore_domain, "the shore's DDS domain id");
+  app.add_option("--vehicle-profile", o.vehicle_profile,
+                 "Cyclone XML for the vehicle side (\"\": built-in loopback)");
+  app.add_option("--shore-profile", o.shore_profile,
+                 "Cyclone XML for the shore side (\"\": built-in loopback)");
+  app.add_option("--budget", o.budget, "link budget, bytes/s of serialized payload (0: none)");
+  app.add_option("--report-period", o.report_period, "seconds between the bytes/s log lines");
+  app.add_option("--json-summary", o.json_summary, "write the per-topic figures here on exit");
+  app.add_option("--duration", o.duration_s, "stop after this many seconds (0: run until a signal)")
+      ->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  // The log goes to stderr (the journal under systemd); stdout stays free.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("lauvsim-bridge"));
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    spdlog::error("lauvsim-bridge: {}", e.what());
+    return 2;
+  }
+}
