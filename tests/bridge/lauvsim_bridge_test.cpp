@@ -1,0 +1,213 @@
+// lauvsim-bridge between real processes: lauvsimd (fast mode, speed 1) on a
+// vehicle domain, the bridge with the shipped profile (config/bridge/
+// shore-link.yaml and both Cyclone profiles) to a shore domain, and this test
+// reading the shore domain and writing the abort on it. Each test has its own
+// pair of domain ids (160..179).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "config_text.hpp"
+#include "daemon_process.hpp"
+#include "dds_collector.hpp"
+#include "eventually.hpp"
+#include "test_dir.hpp"
+
+namespace lauv::bridge {
+namespace {
+
+using namespace daemon::test_support;
+using namespace std::chrono_literals;
+
+class Bridge : public ::testing::Test {
+ protected:
+  /// The shipped bridge profile with absolute Cyclone profile paths.
+  static std::string bridge_text() {
+    std::string t = read_text(LAUV_SOURCE_DIR "/config/bridge/shore-link.yaml");
+    t = replace_once(t, "../cyclonedds/vehicle-local.xml",
+                     LAUV_SOURCE_DIR "/config/cyclonedds/vehicle-local.xml");
+    return replace_once(t, "../cyclonedds/shore-link.xml",
+                        LAUV_SOURCE_DIR "/config/cyclonedds/shore-link.xml");
+  }
+  std::unique_ptr<DaemonProcess> start_daemon(int domain) {
+    std::string t = with_dds(set_key(default_config_text(), "mode:", "fast"), domain);
+    t = set_key(t, "speed:", "1.0");
+    LaunchOptions o;
+    o.args = {"--config", dir_.write("lauvsimd.yaml", t).string()};
+    return std::make_unique<DaemonProcess>(dir_.path(), o);
+  }
+  std::unique_ptr<DaemonProcess> start_bridge(const std::string& text, int vehicle_domain,
+                                              int shore_domain, std::vector<std::string> extra,
+                                              const std::string& name = "bridge") {
+    LaunchOptions o;
+    o.exe = BRIDGE_EXE;
+    o.name = name;
+    o.args = {"--config",         dir_.write("bridge.yaml", text).string(),
+              "--vehicle-domain", std::to_string(vehicle_domain),
+              "--shore-domain",   std::to_string(shore_domain)};
+    o.args.insert(o.args.end(), extra.begin(), extra.end());
+    return std::make_unique<DaemonProcess>(dir_.path(), o);
+  }
+  static void stop_and_expect_exit_0(DaemonProcess& p) {
+    p.signal(SIGTERM);
+    const auto s = p.wait();
+    ASSERT_TRUE(s) << "did not stop";
+    EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << p.err();
+  }
+  TestDir dir_;
+};
+
+// Counts over a window of wall time on the shore side: a limiter at r Hz
+// lets through at most r·W + 1 samples in W s; the bound here is the generous
+// (r + 1)·W. Truth (10 Hz from the daemon) is limited to 2 Hz and
+// thruster/state (10 Hz) to 1 Hz, so an unlimited bridge would deliver about
+// 40 of each in 4 s and fail.
+TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
+  constexpr int kVehicle = 160, kShore = 161;
+  dds::Participant shore(test_domain(kShore));
+  dds::Participant vehicle(test_domain(kVehicle));
+  Collector<lauv_msg_GroundTruth> truth(shore, "lauv_1/truth");
+  Collector<lauv_msg_Gps> gps(shore, "lauv_1/gps");
+  Collector<lauv_msg_Dvl> dvl(shore, "lauv_1/dvl");
+  Collector<lauv_msg_ThrusterState> thruster(shore, "lauv_1/thruster/state");
+  Collector<lauv_msg_FinState> fins(shore, "lauv_1/fins/state");
+  Collector<lauv_msg_DaemonTelemetry> telemetry(shore, "lauvsim/telemetry",
+                                                dds::StreamKind::kLatched);
+  Collector<lauv_msg_Abort> abort_on_vehicle(vehicle, "lauv_1/abort", dds::StreamKind::kLatched);
+
+  auto d = start_daemon(kVehicle);
+  const std::string text =
+      replace_once(bridge_text(), "{topic: truth, rate_hz: 1}", "{topic: truth, rate_hz: 2}");
+  const auto summary = dir_.path() / "summary.json";
+  auto b = start_bridge(text, kVehicle, kShore, {"--json-summary", summary.string()});
+  ASSERT_TRUE(eventually(
+      [&] {
+        return truth.size() > 0 && gps.size() > 0 && dvl.size() > 0 && thruster.size() > 0 &&
+               fins.size() > 0 && telemetry.size() > 0;
+      },
+      30s))
+      << d->err() << "\n"
+      << b->err();
+
+  struct Count {
+    const char* what;
+    std::function<std::size_t()> size;
+    double rate_hz;
+    std::size_t at_start = 0;
+  };
+  std::vector<Count> counts{{"truth", [&] { return truth.size(); }, 2.0},
+                            {"gps", [&] { return gps.size(); }, 1.0},
+                            {"dvl", [&] { return dvl.size(); }, 1.0},
+                            {"thruster/state", [&] { return thruster.size(); }, 1.0},
+                            {"fins/state", [&] { return fins.size(); }, 1.0},
+                            {"telemetry", [&] { return telemetry.size(); }, 1.0}};
+  constexpr double kWindowS = 4.0;
+  for (Count& c : counts)
+    c.at_start = c.size();
+  std::this_thread::sleep_for(std::chrono::duration<double>(kWindowS));
+  for (const Count& c : counts) {
+    const std::size_t n = c.size() - c.at_start;
+    EXPECT_GE(n, 1u) << c.what;
+    EXPECT_LE(static_cast<double>(n), (c.rate_hz + 1) * kWindowS) << c.what;
+  }
+  EXPECT_GE(truth.size() - counts[0].at_start, 2u) << "truth at 2 Hz over 4 s";
+  for (const auto& s : truth.samples())
+    EXPECT_STREQ(s.header.vehicle, "lauv_1");  // forwarded unchanged
+
+  // The abort: written on the shore domain, seen on the vehicle's.
+  {
+    dds::Writer<lauv_msg_Abort> w(shore, "lauv_1/abort", dds::StreamKind::kLatched);
+    lauv_msg_Abort a{};
+    std::strncpy(a.header.vehicle, "lauv_1", sizeof a.header.vehicle - 1);
+    std::strncpy(a.reason, "operator abort from shore", sizeof a.reason - 1);
+    ASSERT_TRUE(eventually([&] { return w.matched() > 0; }, 30s)) << b->err();
+    ASSERT_TRUE(w.write(a));
+    ASSERT_TRUE(eventually([&] { return abort_on_vehicle.size() > 0; }, 30s)) << b->err();
+    const auto got = abort_on_vehicle.samples().front();
+    EXPECT_STREQ(got.reason, "operator abort from shore");
+    EXPECT_STREQ(got.header.vehicle, "lauv_1");
+  }
+
+  ASSERT_FALSE(d->poll()) << "lauvsimd ended: " << d->err();
+  stop_and_expect_exit_0(*b);
+  stop_and_expect_exit_0(*d);
+
+  // The summary agrees with what arrived: every shore sample was sent.
+  const nlohmann::json j = nlohmann::json::parse(read_text(summary));
+  ASSERT_EQ(j["topics"].size(), 7u);
+  std::map<std::string, nlohmann::json> by_topic;
+  for (const auto& t : j["topics"])
+    by_topic[t["topic"].get<std::string>()] = t;
+  ASSERT_TRUE(by_topic.count("lauv_1/truth"));
+  const auto& t = by_topic["lauv_1/truth"];
+  EXPECT_GE(t["sent"].get<std::size_t>(), truth.size());
+  EXPECT_GT(t["received"].get<std::size_t>(), t["sent"].get<std::size_t>()) << "10 Hz in, 2 Hz out";
+  EXPECT_GT(t["sample_bytes"].get<int>(), 0);
+  EXPECT_EQ(t["bytes"].get<std::uint64_t>(),
+            t["sent"].get<std::uint64_t>() * t["sample_bytes"].get<std::uint64_t>());
+  ASSERT_TRUE(by_topic.count("lauv_1/abort"));
+  EXPECT_EQ(by_topic["lauv_1/abort"]["sent"].get<int>(), 1);
+  EXPECT_EQ(j["budget_exceeded_reports"].get<int>(), 0) << "the default budget holds";
+}
+
+// SIGKILL of the bridge leaves the daemon running; a new bridge resumes the
+// shore view with nothing restarted on the vehicle.
+TEST_F(Bridge, KilledBridgeRestartsAndTheShoreViewResumes) {
+  constexpr int kVehicle = 162, kShore = 163;
+  dds::Participant shore(test_domain(kShore));
+  Collector<lauv_msg_GroundTruth> truth(shore, "lauv_1/truth");
+  auto d = start_daemon(kVehicle);
+  auto b = start_bridge(bridge_text(), kVehicle, kShore, {}, "bridge-1");
+  ASSERT_TRUE(eventually([&] { return truth.size() >= 2; }, 30s)) << d->err() << b->err();
+  b->signal(SIGKILL);
+  const auto s = b->wait();
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->signal, SIGKILL);
+  std::this_thread::sleep_for(1500ms);
+  ASSERT_FALSE(d->poll()) << "lauvsimd ended with the bridge: " << d->err();
+  const std::size_t before = truth.size();
+  auto b2 = start_bridge(bridge_text(), kVehicle, kShore, {}, "bridge-2");
+  ASSERT_TRUE(eventually([&] { return truth.size() >= before + 2; }, 30s)) << b2->err();
+  ASSERT_FALSE(d->poll()) << d->err();
+  stop_and_expect_exit_0(*b2);
+  stop_and_expect_exit_0(*d);
+}
+
+// A budget far below the default topics' payload is reported each period.
+TEST_F(Bridge, WarnsWhenTheBudgetIsExceeded) {
+  constexpr int kVehicle = 164, kShore = 165;
+  auto d = start_daemon(kVehicle);
+  auto b =
+      start_bridge(bridge_text(), kVehicle, kShore, {"--budget", "10", "--report-period", "1"});
+  EXPECT_TRUE(b->wait_for_log("budget exceeded", 30s)) << b->err();
+  EXPECT_NE(b->err().find("budget 10 B/s"), std::string::npos) << b->err();
+  stop_and_expect_exit_0(*b);
+  stop_and_expect_exit_0(*d);
+}
+
+// Bad configuration: one clear line and exit code 2, before any DDS entity.
+TEST_F(Bridge, RejectsTopicsThatAreNotInTheCatalogueOrGoTheOtherWay) {
+  struct Case {
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases{
+      {"{topic: gps, rate_hz: 1}", "{topic: gsp, rate_hz: 1}", "'gsp' is not a topic"},
+      {"{topic: gps, rate_hz: 1}", "{topic: thruster/command, rate_hz: 1}", "goes the other way"},
+      {"{topic: gps, rate_hz: 1}", "{topic: gps, rate_hz: -1}", "rate_hz must be within"},
+      {"{topic: abort, rate_hz: 5}", "{topic: imu, rate_hz: 5}", "goes the other way"}};
+  int i = 0;
+  for (const Case& c : cases) {
+    auto b = start_bridge(replace_once(bridge_text(), c.from, c.to), 166, 167, {},
+                          "bad-" + std::to_string(i++));
+    const auto s = b->wait();
+    ASSERT_TRUE(s);
+    EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
+    EXPECT_NE(b->err().find(c.message), std::string::npos) << b->err();
+  }
+}
+
+}  // namespace
+}  // namespace lauv::bridge
