@@ -26,14 +26,18 @@ def read_hist(path):
 
 
 def plot_hists(files, title, out):
+    edges = [10 ** (i / 20) for i in range(0, 5 * 20 + 1)]  # 1 µs .. 100 ms
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for label, path in files:
         if os.path.exists(path):
             xs, ys = read_hist(path)
-            ax.step(xs, ys, where="post", label=label)
+            if xs:
+                ax.hist([max(x, 1) for x in xs], weights=ys, bins=edges, histtype="step",
+                        label=label)
+    ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("µs")
-    ax.set_ylabel("samples per 1 µs bin")
+    ax.set_xlabel("µs (log scale)")
+    ax.set_ylabel("samples per bin (20 bins per decade)")
     ax.set_title(title)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -61,8 +65,11 @@ def main():
                 by_topic.setdefault(name, []).append(float(value))
         fig, ax = plt.subplots(figsize=(8, 4.5))
         for name, values in sorted(by_topic.items()):
-            ax.hist(values, bins=100, histtype="step", label=name, log=True)
-        ax.set_xlabel("latency, µs (reception − header.wall_time_ns)")
+            edges = [10 ** (i / 20) for i in range(0, 5 * 20 + 1)]
+            ax.hist([max(v, 1) for v in values], bins=edges, histtype="step", label=name,
+                    log=True)
+        ax.set_xscale("log")
+        ax.set_xlabel("latency, µs (reception − header.wall_time_ns), log scale")
         ax.set_ylabel("samples")
         ax.set_title("lauvsimd DDS end-to-end latency, lauv_1")
         ax.legend(fontsize=8)
