@@ -2,7 +2,8 @@
 // that the loop thread allocates nothing in steady state. Linking
 // lauv_rt_alloc_counter replaces the global operator new/delete and (outside
 // sanitizer builds) malloc/calloc/realloc through glibc's __libc_* entry
-// points. An allocation counts when the allocating thread has called
+// points (posix_memalign and memalign are not wrapped: they allocate
+// uncounted). An allocation counts when the allocating thread has called
 // count_this_thread(true) and counting is enabled; the first counted one keeps
 // its call stack so the report can say where it came from.
 #pragma once
