@@ -153,15 +153,24 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
   EXPECT_EQ(j["budget_exceeded_reports"].get<int>(), 0) << "the default budget holds";
 }
 
-// SIGKILL of the bridge leaves the daemon running; a new bridge resumes the
-// shore view with nothing restarted on the vehicle.
+// The shore going away and coming back (its participant deleted and made
+// anew) is picked up by the running bridge; SIGKILL of the bridge leaves the
+// daemon running, and a new bridge resumes the shore view with nothing
+// restarted on the vehicle.
 TEST_F(Bridge, KilledBridgeRestartsAndTheShoreViewResumes) {
   constexpr int kVehicle = 162, kShore = 163;
-  dds::Participant shore(test_domain(kShore));
-  Collector<lauv_msg_GroundTruth> truth(shore, "lauv_1/truth");
   auto d = start_daemon(kVehicle);
   auto b = start_bridge(bridge_text(), kVehicle, kShore, {}, "bridge-1");
-  ASSERT_TRUE(eventually([&] { return truth.size() >= 2; }, 30s)) << d->err() << b->err();
+  {
+    dds::Participant first_shore(test_domain(kShore));
+    Collector<lauv_msg_GroundTruth> first(first_shore, "lauv_1/truth");
+    ASSERT_TRUE(eventually([&] { return first.size() >= 1; }, 30s)) << d->err() << b->err();
+  }  // the shore vanishes
+  std::this_thread::sleep_for(1500ms);
+  dds::Participant shore(test_domain(kShore));
+  Collector<lauv_msg_GroundTruth> truth(shore, "lauv_1/truth");
+  ASSERT_TRUE(eventually([&] { return truth.size() >= 2; }, 30s)) << b->err();
+  ASSERT_FALSE(b->poll()) << b->err();
   b->signal(SIGKILL);
   const auto s = b->wait();
   ASSERT_TRUE(s);
