@@ -136,8 +136,8 @@ int main(int argc, char** argv) {
   daemon::LockstepGate gate;
   daemon::LoopControl control;
   std::unique_ptr<daemon::Simulation> sim;
+  daemon::QueueSink sink(outgoing, false);  // outlives dds, which wakes through it
   std::unique_ptr<daemon::DdsInterface> dds;
-  daemon::QueueSink sink(outgoing, false);
   try {
     sim = std::make_unique<daemon::Simulation>(config, scenario);
     dds = std::make_unique<daemon::DdsInterface>(config, outgoing, commands, &gate);
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers start
 
   telemetry.start(platform::MonotonicClock::now());
-  dds->start(control.finished);
+  dds->start(control.finished, sink);
   platform::RtThread loop = daemon::start_loop_thread(
       config,
       [&runner] {

@@ -33,11 +33,14 @@ struct CommandReceiver::VehicleReaders {
         limits{1.0, v.params.fins.max_angle},
         thruster(p, dds::vehicle_topic(v.name, dds::topic::kThrusterCommand),
                  dds::StreamKind::kCommand),
-        fins(p, dds::vehicle_topic(v.name, dds::topic::kFinCommand), dds::StreamKind::kCommand) {}
+        fins(p, dds::vehicle_topic(v.name, dds::topic::kFinCommand), dds::StreamKind::kCommand),
+        abort(p, dds::vehicle_topic(v.name, dds::topic::kAbort), dds::StreamKind::kLatched) {}
   std::string name;
   drivers::CommandLimits limits;
   dds::Reader<lauv_msg_ThrusterCommand> thruster;
   dds::Reader<lauv_msg_FinCommand> fins;
+  dds::Reader<lauv_msg_Abort> abort;
+  bool aborted = false;
 };
 
 // First rejection of each (topic, reason) logged at once with its value, then
@@ -94,6 +97,7 @@ CommandReceiver::CommandReceiver(const dds::Participant& participant, const Daem
     readers_.push_back(std::make_unique<VehicleReaders>(participant, v));
     waitset_.attach(readers_.back()->thruster.handle());
     waitset_.attach(readers_.back()->fins.handle());
+    waitset_.attach(readers_.back()->abort.handle());
   }
   waitset_.attach(acks_.handle());
   if (config.mode == RunMode::kLockstep) {
@@ -138,6 +142,29 @@ void CommandReceiver::take_commands(platform::MonotonicTime now) {
           rejections_->reject(r.thruster.topic(), checked.rejection,
                               fmt::format("command {}", t[i].command), now);
         }
+      }
+    }
+    lauv_msg_Abort a[4];
+    for (int n; (n = r.abort.take(a)) > 0;) {
+      for (int i = 0; i < n; ++i) {
+        const std::string to(a[i].header.vehicle,
+                             strnlen(a[i].header.vehicle, sizeof a[i].header.vehicle));
+        if (to != r.name) {
+          spdlog::warn("{}: abort addressed to '{}' ignored", r.abort.topic(), to);
+          continue;
+        }
+        if (r.aborted)
+          continue;
+        r.aborted = true;
+        drivers::ActuatorCommandEvent e;
+        e.vehicle = static_cast<int>(v);
+        e.sim_time_ns = a[i].header.sim_time_ns;
+        e.abort = true;
+        spdlog::critical(
+            "{}: ABORT received ({}): thrust 0, fins neutral, commands ignored until "
+            "restart",
+            r.name, std::string(a[i].reason, strnlen(a[i].reason, sizeof a[i].reason)));
+        queue(e, v);
       }
     }
     lauv_msg_FinCommand f[16];

@@ -451,7 +451,7 @@ int run_daemon(const DaemonOptions& options) {
   Telemetry telemetry(config.loop.period);
   telemetry.start(MonotonicClock::now());
   if (dds)
-    dds->start(control.finished);
+    dds->start(control.finished, *outgoing_sink);
   platform::RtThread loop = start_loop_thread(
       config, [&runner] { runner.run(); }, rt, required);
   for (const std::string& line : rt.describe()) {

@@ -29,6 +29,8 @@ DdsInterface::DdsInterface(const DaemonConfig& config,
       telemetry_(participant_, dds::topic::kTelemetry, dds::StreamKind::kLatched) {}
 
 DdsInterface::~DdsInterface() {
+  if (sink_)
+    sink_->wake();
   receiver_.stop();
   if (receiver_thread_.joinable())
     receiver_thread_.join();
@@ -36,11 +38,12 @@ DdsInterface::~DdsInterface() {
     publisher_thread_.join();  // only if start() was called: finished is then set by the caller
 }
 
-void DdsInterface::start(const std::atomic<bool>& loop_finished) {
+void DdsInterface::start(const std::atomic<bool>& loop_finished, QueueSink& sink) {
+  sink_ = &sink;
   // Named, so that per-thread CPU (top -H, /proc/PID/task) tells them apart.
-  publisher_thread_ = std::thread([this, &loop_finished] {
+  publisher_thread_ = std::thread([this, &loop_finished, &sink] {
     pthread_setname_np(pthread_self(), "lauvsim-dds-pub");
-    publisher_.run(loop_finished);
+    publisher_.run(loop_finished, sink.marks());
   });
   receiver_thread_ = std::thread([this] {
     pthread_setname_np(pthread_self(), "lauvsim-dds-rx");
@@ -49,8 +52,11 @@ void DdsInterface::start(const std::atomic<bool>& loop_finished) {
 }
 
 void DdsInterface::join() {
+  if (sink_)
+    sink_->wake();  // a publisher asleep on the marks sees that the loop finished
   if (publisher_thread_.joinable())
     publisher_thread_.join();
+  sink_ = nullptr;
   receiver_.stop();
   if (receiver_thread_.joinable())
     receiver_thread_.join();

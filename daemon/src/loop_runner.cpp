@@ -23,12 +23,26 @@ void sleep_briefly() noexcept {
 
 }  // namespace
 
+void QueueSink::signal() noexcept {
+  marks_.fetch_add(1, std::memory_order_release);
+  if (backpressure_)
+    marks_.notify_one();
+}
+
+void QueueSink::wake() noexcept {
+  marks_.fetch_add(1, std::memory_order_release);
+  marks_.notify_all();
+}
+
 bool QueueSink::push(const drivers::OutgoingSample& s) noexcept {
   while (!queue_.try_push(s)) {
     if (!backpressure_)
       return false;
+    signal();       // the publisher may be asleep waiting for a mark: let it drain
     sched_yield();  // not real-time: the publisher is draining
   }
+  if (s.stream == drivers::StreamId::kClock)
+    signal();
   return true;
 }
 

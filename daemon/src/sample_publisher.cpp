@@ -143,9 +143,12 @@ void SamplePublisher::on_clock_mark(const OutgoingSample& mark, platform::Monoto
   last_clock_tick_.store(clock.tick, std::memory_order_release);
 }
 
-void SamplePublisher::run(const std::atomic<bool>& finished) {
+void SamplePublisher::run(const std::atomic<bool>& finished,
+                          const std::atomic<std::uint64_t>& marks) {
+  const platform::Duration period = config_.loop.period;
   OutgoingSample s;
   for (;;) {
+    const std::uint64_t seen = marks.load(std::memory_order_acquire);
     const bool done = finished.load(std::memory_order_acquire);
     bool any = false;
     while (queue_.try_pop(s)) {
@@ -164,20 +167,30 @@ void SamplePublisher::run(const std::atomic<bool>& finished) {
       release_until(INT64_MAX);  // the run is over: what is left goes out now
       return;
     }
-    auto wake = platform::MonotonicClock::now() + kIdlePoll;
-    if (paced_ && horizon_ns_ >= 0 && !heap_.empty()) {
-      // Between marks: release by the wall clock, at the mark's wall time
-      // plus the sample's offset from the mark.
-      const auto now = platform::MonotonicClock::now();
-      const std::int64_t sim_now = horizon_ns_ + (now - horizon_wall_).count();
-      release_until(sim_now);
+    if (any)
+      continue;
+    if (!paced_) {
+      // Fast and lock-step: samples leave at the marks only; sleep until the
+      // loop pushes the next one (or finishes: the daemon wakes us then).
+      marks.wait(seen, std::memory_order_acquire);
+      continue;
+    }
+    // Realtime: release by the wall clock, at the mark's wall time plus the
+    // sample's offset from the mark, and otherwise sleep until the next mark
+    // is due; a late mark is polled for.
+    const auto now = platform::MonotonicClock::now();
+    auto wake = now + kIdlePoll;
+    if (horizon_ns_ >= 0) {
+      release_until(horizon_ns_ + (now - horizon_wall_).count());
+      const auto next_mark = horizon_wall_ + period + kIdlePoll;
+      if (next_mark > wake)
+        wake = next_mark;
       if (!heap_.empty()) {
         const auto due = horizon_wall_ + platform::Duration{next_release() - horizon_ns_};
-        wake = std::min(wake, due);
+        wake = std::min(wake, std::max(due, now));
       }
     }
-    if (!any)
-      sleep_until(wake);
+    sleep_until(wake);
   }
 }
 

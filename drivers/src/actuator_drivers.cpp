@@ -11,6 +11,15 @@ ActuatorDrivers::ActuatorDrivers(const ActuatorDriverConfig& config, int vehicle
 
 void ActuatorDrivers::on_command(const ActuatorCommandEvent& e, std::int64_t now_ns,
                                  model::ActuatorCommand& command) noexcept {
+  if (e.abort) {
+    thruster_.mode = lauv_msg_ACTUATOR_ABORTED;
+    fins_.mode = lauv_msg_ACTUATOR_ABORTED;
+    command.thruster = 0.0;
+    command.fin_angle = {};
+    return;
+  }
+  if (thruster_.mode == lauv_msg_ACTUATOR_ABORTED)
+    return;  // both channels abort together: nothing moves until restart
   if (e.has_thruster) {
     command.thruster = e.thruster;
     thruster_.mode = lauv_msg_ACTUATOR_ACTIVE;

@@ -367,6 +367,51 @@ TEST_F(LauvsimdDds, BadCommandsAreRejectedAndCountedWhileTheDaemonRuns) {
   EXPECT_LE(lines, 12u) << err;  // not one per command of the flood
 }
 
+// The operator's abort (from the shore through the bridge, here written
+// directly on the vehicle's domain): thrust 0, fins neutral, and commands
+// after it are ignored.
+TEST_F(LauvsimdDds, AnAbortStopsTheThrusterAndLaterCommandsAreIgnored) {
+  constexpr int kDomain = 109;
+  dds::Participant p(test_domain(kDomain));
+  Collector<lauv_msg_ThrusterState> state(p, "lauv_1/thruster/state");
+  dds::Writer<lauv_msg_ThrusterCommand> cmd(p, "lauv_1/thruster/command",
+                                            dds::StreamKind::kCommand);
+  dds::Writer<lauv_msg_Abort> abort(p, "lauv_1/abort", dds::StreamKind::kLatched);
+  auto d = start(config(kDomain, 1.0));
+  ASSERT_TRUE(eventually([&] { return cmd.matched() > 0 && abort.matched() > 0; }, 30s))
+      << d->err();
+  lauv_msg_ThrusterCommand c{};
+  set_vehicle(c, "lauv_1");
+  c.command = 0.7;
+  ASSERT_TRUE(cmd.write(c));
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto s = state.samples();
+        return !s.empty() && s.back().command == 0.7;
+      },
+      30s));
+  lauv_msg_Abort a{};
+  set_vehicle(a, "lauv_1");
+  std::strcpy(a.reason, "operator abort (test)");
+  ASSERT_TRUE(abort.write(a));
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto s = state.samples();
+        return !s.empty() && s.back().mode == lauv_msg_ACTUATOR_ABORTED;
+      },
+      30s))
+      << d->err();
+  c.command = 0.9;  // ignored from now on
+  ASSERT_TRUE(cmd.write(c));
+  const std::size_t seen = state.size();
+  ASSERT_TRUE(eventually([&] { return state.size() >= seen + 5; }, 30s));
+  const auto last = state.samples().back();
+  EXPECT_EQ(last.mode, lauv_msg_ACTUATOR_ABORTED);
+  EXPECT_DOUBLE_EQ(last.command, 0.0);
+  EXPECT_TRUE(d->wait_for_log("ABORT received (operator abort (test))")) << d->err();
+  stop_and_expect_exit_0(*d);
+}
+
 // A configured controller that never shows up: the lock-step run stops with
 // exit 1 once the start timeout has passed, naming who it waited for.
 TEST_F(LauvsimdDds, LockstepNamesTheControllerThatIsLate) {

@@ -125,3 +125,28 @@ TEST(ActuatorDrivers, FeedbackOnItsScheduleWithStateAndMode) {
 
 }  // namespace
 }  // namespace lauv::drivers
+
+namespace lauv::drivers {
+namespace {
+
+TEST(ActuatorDrivers, AnAbortHoldsEverythingAtRestAndIgnoresLaterCommands) {
+  ActuatorDrivers d({}, 0, "lauv_1");
+  model::ActuatorCommand cmd;
+  d.on_command(thrust(0.9), 0, cmd);
+  d.on_command(fin_angles(0.2), 0, cmd);
+  ActuatorCommandEvent abort;
+  abort.abort = true;
+  d.on_command(abort, 10 * kMs, cmd);
+  EXPECT_EQ(d.thruster_mode(), lauv_msg_ACTUATOR_ABORTED);
+  EXPECT_EQ(d.fin_mode(), lauv_msg_ACTUATOR_ABORTED);
+  d.on_command(thrust(0.5), 20 * kMs, cmd);
+  d.on_command(fin_angles(0.3), 20 * kMs, cmd);
+  EXPECT_FALSE(d.supervise(30 * kMs, cmd));  // not a failsafe engagement
+  EXPECT_DOUBLE_EQ(cmd.thruster, 0.0);
+  for (double f : cmd.fin_angle)
+    EXPECT_DOUBLE_EQ(f, 0.0);
+  EXPECT_EQ(d.thruster_mode(), lauv_msg_ACTUATOR_ABORTED);
+}
+
+}  // namespace
+}  // namespace lauv::drivers

@@ -131,6 +131,7 @@ class Node {
   std::size_t reported_phase_ = 0;
   bool phase_reported_ = false;
   int last_actuator_mode_ = -1;
+  bool aborted_ = false;
   RunSummary run_;
 };
 
@@ -164,6 +165,8 @@ void Node::drain_sensors() {
                 << ": it is not following the commands\n";
     }
     last_actuator_mode_ = mode;
+    if (m.mode == lauv_msg_ACTUATOR_ABORTED)
+      aborted_ = true;  // the operator's abort: the mission is over
   });
   fin_state_.drain([](const lauv_msg_FinState&) {});
 }
@@ -354,6 +357,10 @@ int Node::run(const std::atomic<bool>& stop) {
       }
     }
 
+    if (aborted_) {
+      return finish(kExitFailure, "aborted",
+                    "the vehicle's thruster driver reports ABORTED (an operator abort)");
+    }
     const bool have_needed = estimator_.ready() && (!o_.lockstep || last_tick >= 0);
     if (!have_needed && now - start > timeout) {
       return finish(kExitFailure, "no data",

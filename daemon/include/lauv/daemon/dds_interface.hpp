@@ -12,6 +12,7 @@
 #include "lauv/daemon/command_counters.hpp"
 #include "lauv/daemon/command_receiver.hpp"
 #include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/loop_runner.hpp"
 #include "lauv/daemon/sample_publisher.hpp"
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/dds/domain.hpp"
@@ -27,8 +28,8 @@ class DdsInterface {
   ~DdsInterface();
 
   /// Starts the publisher and receiver threads; the publisher drains until
-  /// `loop_finished`.
-  void start(const std::atomic<bool>& loop_finished);
+  /// `loop_finished`, sleeping on `sink`'s marks (which must outlive this).
+  void start(const std::atomic<bool>& loop_finished, QueueSink& sink);
   /// Supervisor thread: one DaemonTelemetry sample.
   void publish_telemetry(const TelemetrySnapshot& t, std::int64_t ticks, std::int64_t sim_time_ns,
                          bool degraded);
@@ -52,6 +53,7 @@ class DdsInterface {
   CommandReceiver receiver_;
   dds::Writer<lauv_msg_DaemonTelemetry> telemetry_;
   std::thread publisher_thread_, receiver_thread_;
+  QueueSink* sink_ = nullptr;
   std::int64_t total_misses_ = 0, total_overruns_ = 0;  // the telemetry reports totals
 };
 

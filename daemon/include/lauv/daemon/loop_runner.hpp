@@ -30,9 +30,19 @@ class QueueSink final : public drivers::SampleSink {
       : queue_(queue), backpressure_(backpressure) {}
   bool push(const drivers::OutgoingSample& s) noexcept override;
 
+  /// Counts the clock marks pushed (and full-queue waits): in fast and
+  /// lock-step modes the publisher sleeps on it (futex) instead of polling,
+  /// and each change wakes it. The realtime loop only counts (no syscall);
+  /// there the publisher sleeps until the next mark is due on the wall clock.
+  const std::atomic<std::uint64_t>& marks() const noexcept { return marks_; }
+  /// Any thread: wakes the publisher (e.g. to see that the loop finished).
+  void wake() noexcept;
+
  private:
+  void signal() noexcept;
   platform::SpscQueue<drivers::OutgoingSample>& queue_;
   bool backpressure_;
+  std::atomic<std::uint64_t> marks_{0};
 };
 
 /// What the loop and the other threads share: flags and counters only.

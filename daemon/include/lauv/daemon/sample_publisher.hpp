@@ -37,8 +37,10 @@ class SamplePublisher {
   ~SamplePublisher();
 
   /// Thread body: runs until `finished` is set and the queue is drained; then
-  /// writes what is still pending.
-  void run(const std::atomic<bool>& finished);
+  /// writes what is still pending. `marks` (QueueSink::marks()) changes with
+  /// every clock mark pushed: the publisher sleeps on it between marks in
+  /// fast and lock-step modes.
+  void run(const std::atomic<bool>& finished, const std::atomic<std::uint64_t>& marks);
   /// The tick of the last clock written (−1 before), any thread.
   std::int64_t last_clock_tick() const noexcept {
     return last_clock_tick_.load(std::memory_order_acquire);

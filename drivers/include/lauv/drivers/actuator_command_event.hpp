@@ -20,6 +20,7 @@ struct ActuatorCommandEvent {
   double thruster = 0.0;  // [-1, 1]
   bool has_fins = false;
   model::FinAngles fins{};  // rad
+  bool abort = false;       // the operator's abort: thrust 0, fins neutral until restart
 };
 
 }  // namespace lauv::drivers

@@ -6,7 +6,10 @@
 // same tick as a real-time one, and it is armed by the first command: before
 // that the actuators are at rest anyway, and scenario runs without a
 // controller are not cut off. It also publishes the feedback (rpm, servo
-// positions, mode). Loop thread: no allocation, no blocking.
+// positions, mode). An abort (from the operator, through the shore bridge)
+// holds both at failsafe, ignoring every later command, until the daemon is
+// restarted: the mode reads ACTUATOR_ABORTED. Loop thread: no allocation, no
+// blocking.
 #pragma once
 
 #include <cstdint>
