@@ -12,9 +12,13 @@ idlc_generate(TARGET lauv_idl_generated FILES ${LAUV_IDL_FILES}
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}
   DEFAULT_EXTENSIBILITY final)
 
-# One compiled copy of the generated code, rather than one per consumer.
-add_library(lauv_idl STATIC)
-target_link_libraries(lauv_idl PUBLIC lauv_idl_generated CycloneDDS::ddsc)
+# One compiled copy of the generated code: idlc_generate's INTERFACE target
+# would hand its .c files to every consumer to compile again.
+get_target_property(_generated lauv_idl_generated INTERFACE_SOURCES)
+add_library(lauv_idl STATIC ${_generated})
+add_dependencies(lauv_idl lauv_idl_generated_generate)
+target_include_directories(lauv_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
+target_link_libraries(lauv_idl PUBLIC CycloneDDS::ddsc)
 add_library(lauv::idl ALIAS lauv_idl)
 
 # The IDL text itself, for recordings: an MCAP channel carries its schema.
