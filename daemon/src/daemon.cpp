@@ -303,15 +303,10 @@ nlohmann::json summary_json(const DaemonConfig& c, const Simulation& sim,
 std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
                                                         const dds::Participant& p,
                                                         const std::filesystem::path& path) {
-  std::vector<recording::RecordedTopic> topics;
-  for (const dds::TopicSpec& spec : dds::topic_catalogue()) {
-    if (!spec.per_vehicle) {
-      topics.push_back({spec.name, &spec});
-      continue;
-    }
-    for (const VehicleConfig& v : c.vehicles)
-      topics.push_back({dds::topic_name(spec, v.name), &spec});
-  }
+  std::vector<std::string> names;
+  for (const VehicleConfig& v : c.vehicles)
+    names.push_back(v.name);
+  const std::vector<recording::RecordedTopic> topics = recording::catalogue_topics(names);
   recording::DdsRecorderOptions o;
   o.profile = "lauvsim";
   return std::make_unique<recording::DdsRecorder>(p, topics, path, o);

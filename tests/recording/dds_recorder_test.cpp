@@ -201,8 +201,13 @@ TEST_F(DdsRecorderTest, BadTopicListIsAClearError) {
 TEST(CatalogueTopics, EveryVehicleTopicPerVehicleAndDaemonTopicsOnce) {
   const std::vector<std::string> vehicles{"lauv_1", "lauv_2"};
   const auto list = catalogue_topics(vehicles);
-  // The catalogue has 11 per-vehicle topics and 3 daemon-wide ones (topics.hpp).
-  EXPECT_EQ(list.size(), 11u * 2 + 3);
+  // Each per-vehicle entry of the catalogue once per vehicle, each daemon-wide
+  // one once (topics.hpp).
+  std::size_t per_vehicle = 0, daemon_wide = 0;
+  for (const dds::TopicSpec& s : dds::topic_catalogue())
+    (s.per_vehicle ? per_vehicle : daemon_wide) += 1;
+  EXPECT_GE(per_vehicle, 11u);
+  EXPECT_EQ(list.size(), per_vehicle * 2 + daemon_wide);
   std::set<std::string> names;
   for (const RecordedTopic& t : list) {
     ASSERT_NE(t.spec, nullptr);
