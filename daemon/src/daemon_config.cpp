@@ -85,10 +85,7 @@ model::EnvironmentParams parse_environment(const YamlSection& s) {
 
 drivers::ActuatorDriverConfig actuator_config(const drivers::ActuatorProfile& a,
                                               platform::Duration period) {
-  const auto ticks = [&](double rate_hz) {
-    return std::max<std::int64_t>(
-        1, std::llround(1e9 / (rate_hz * static_cast<double>(period.count()))));
-  };
+  const auto ticks = [&](double rate_hz) { return ticks_per_sample(rate_hz, period); };
   drivers::ActuatorDriverConfig c;
   c.thruster_timeout = a.command_timeout;
   c.fin_timeout = a.command_timeout;
@@ -222,6 +219,11 @@ LockstepConfig parse_lockstep(const YamlSection& l) {
 }
 
 }  // namespace
+
+std::int64_t ticks_per_sample(double rate_hz, platform::Duration period) noexcept {
+  return std::max<std::int64_t>(
+      1, std::llround(1e9 / (rate_hz * static_cast<double>(period.count()))));
+}
 
 const char* to_string(RunMode mode) noexcept {
   switch (mode) {

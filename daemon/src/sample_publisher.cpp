@@ -3,7 +3,6 @@
 #include <time.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "lauv/dds/topics.hpp"
 
@@ -52,9 +51,7 @@ SamplePublisher::SamplePublisher(const dds::Participant& participant, const Daem
       queue_(queue),
       counters_(counters),
       clock_(participant, dds::topic::kClock, dds::StreamKind::kLatched),
-      clock_ticks_(std::max<std::int64_t>(
-          1, std::llround(1e9 / (config.dds.clock_rate_hz *
-                                 static_cast<double>(config.loop.period.count()))))),
+      clock_ticks_(ticks_per_sample(config.dds.clock_rate_hz, config.loop.period)),
       paced_(config.mode == RunMode::kRealtime) {
   // Lock-step runs are reproducible only if no sample is lost: reliable.
   const dds::QosOptions qos{.reliable_sensors = config.mode == RunMode::kLockstep};

@@ -1,7 +1,5 @@
 #include "lauv/daemon/simulation.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 namespace lauv::daemon {
@@ -31,15 +29,11 @@ lauv_msg_RunModeKind mode_kind(RunMode m) {
   return lauv_msg_RUN_REALTIME;
 }
 
-std::int64_t ticks_of(double rate_hz, std::int64_t period_ns) {
-  return std::max<std::int64_t>(1, std::llround(1e9 / (rate_hz * static_cast<double>(period_ns))));
-}
-
 }  // namespace
 
 Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
     : period_ns_(config.loop.period.count()),
-      truth_ticks_(ticks_of(config.dds.truth_rate_hz, config.loop.period.count())),
+      truth_ticks_(ticks_per_sample(config.dds.truth_rate_hz, config.loop.period)),
       mode_(mode_kind(config.mode)),
       world_(config.world),
       scenario_(scenario) {

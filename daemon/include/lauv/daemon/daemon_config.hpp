@@ -111,6 +111,10 @@ struct DaemonConfig {
   LockstepConfig lockstep;
 };
 
+/// Ticks between two samples of a stream at `rate_hz` (at least 1). The
+/// loader has checked that the configured rates divide the tick rate.
+std::int64_t ticks_per_sample(double rate_hz, platform::Duration period) noexcept;
+
 /// Loads and validates the file (and every vehicle file it names). Throws
 /// model::ConfigFileError (model::VehicleFileError for a bad vehicle file).
 DaemonConfig load_daemon_config(const std::filesystem::path& path);
