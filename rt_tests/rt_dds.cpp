@@ -28,6 +28,7 @@
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/dds/message_types.hpp"
 #include "lauv/dds/topics.hpp"
+#include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
 
 extern char** environ;
@@ -75,13 +76,6 @@ std::unique_ptr<TopicProbe> probe(const dds::Participant& p, const std::string& 
     return total;
   };
   return t;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 std::string replace_once(std::string text, const std::string& from, const std::string& to) {
@@ -176,7 +170,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const std::string cfg_dir = LAUV_SOURCE_DIR "/config/";
-  std::string text = read_text(cfg_dir + "lauvsimd.yaml");
+  std::string text = rt_tests::read_text(cfg_dir + "lauvsimd.yaml");
   try {
     text = replace_once(text, "vehicle_file: vehicles/lauv.yaml",
                         "vehicle_file: " + cfg_dir + "vehicles/lauv.yaml");
@@ -232,7 +226,7 @@ int main(int argc, char** argv) {
   collector.join();
   if (daemon_rc != 0)
     std::printf("lauvsimd FAILED (exit %d): %s\n", daemon_rc,
-                read_text(daemon_log).substr(0, 2000).c_str());
+                rt_tests::read_text(daemon_log).substr(0, 2000).c_str());
 
   nlohmann::json j;
   j["config"] = {{"duration_s", duration}, {"domain", domain}, {"lauvsimd", lauvsimd}};
@@ -278,12 +272,13 @@ int main(int argc, char** argv) {
     wait_exit(pong);
   }
   std::string error;
-  const auto rtt =
-      ping_rc == 0 ? rt_tests::parse_ddsperf_ping(read_text(ping_log), &error) : std::nullopt;
+  const auto rtt = ping_rc == 0
+                       ? rt_tests::parse_ddsperf_ping(rt_tests::read_text(ping_log), &error)
+                       : std::nullopt;
   if (ping_rc != 0)
     error = pong < 0 || ping < 0 ? "cannot run ddsperf (apt install cyclonedds-tools)"
                                  : "ddsperf ping exit " + std::to_string(ping_rc) + ": " +
-                                       read_text(ping_log).substr(0, 500);
+                                       rt_tests::read_text(ping_log).substr(0, 500);
   if (rtt) {
     rt_tests::Stats one = *rtt;
     for (double* v : {&one.min, &one.mean, &one.p50, &one.p99, &one.p999, &one.max})
@@ -304,12 +299,8 @@ int main(int argc, char** argv) {
     std::remove(f.c_str());
   rmdir(dir);
   if (!json_path.empty()) {
-    std::ofstream f(json_path);
-    f << j.dump(2) << "\n";
-    if (!f) {
-      std::fprintf(stderr, "cannot write %s\n", json_path.c_str());
+    if (!rt_tests::write_json(json_path, j))
       return 1;
-    }
   }
   return daemon_rc == 0 ? 0 : 1;
 }

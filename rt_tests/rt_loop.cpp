@@ -28,6 +28,7 @@
 #include "lauv/daemon/simulation.hpp"
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/rt_tests/alloc_counter.hpp"
+#include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
 
 extern char** environ;
@@ -37,18 +38,11 @@ namespace {
 using namespace lauv;
 constexpr std::int64_t kWarmupTicks = 100;  // as LoopRunner's steady_rusage
 
-std::string read_text(const std::string& path) {
-  std::ifstream f(path);
-  if (!f)
-    throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // config/lauvsimd.yaml with vehicles lauv_2..lauv_N added, 20 m apart.
 std::string config_text(int vehicles) {
-  std::string text = read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml");
+  std::string text = rt_tests::read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml");
+  if (text.empty())
+    throw std::runtime_error("cannot read " LAUV_SOURCE_DIR "/config/lauvsimd.yaml");
   std::string extra;
   for (int i = 2; i <= vehicles; ++i) {
     extra += "\n  - name: lauv_" + std::to_string(i) +
@@ -263,12 +257,8 @@ int main(int argc, char** argv) {
     platform::write_cyclictest_histogram(x, telemetry.exec_histogram());
   }
   if (!json_path.empty()) {
-    std::ofstream f(json_path);
-    f << j.dump(2) << "\n";
-    if (!f) {
-      std::fprintf(stderr, "cannot write %s\n", json_path.c_str());
+    if (!rt_tests::write_json(json_path, j))
       return 1;
-    }
   }
   return 0;
 }

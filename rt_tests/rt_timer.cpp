@@ -18,6 +18,7 @@
 #include "lauv/platform/memory_lock.hpp"
 #include "lauv/platform/periodic_timer.hpp"
 #include "lauv/platform/rt_thread.hpp"
+#include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
 
 namespace {
@@ -84,13 +85,6 @@ Ours measure_ours(int priority, int interval_us, int duration_s) {
   return o;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // Runs cyclictest; the histogram text or an error.
 std::optional<lauv::rt_tests::CyclictestHistogram> run_cyclictest(int priority, int interval_us,
                                                                   int duration_s,
@@ -108,8 +102,8 @@ std::optional<lauv::rt_tests::CyclictestHistogram> run_cyclictest(int priority, 
                           " -q -h " + std::to_string(kRangeUs) + " --histfile=" + hist + " >" +
                           out + " 2>&1";
   const int rc = std::system(cmd.c_str());
-  hist_text = read_file(hist);
-  const std::string output = read_file(out);
+  hist_text = lauv::rt_tests::read_text(hist);
+  const std::string output = lauv::rt_tests::read_text(out);
   std::remove(hist.c_str());
   std::remove(out.c_str());
   rmdir(dir);
@@ -173,12 +167,8 @@ int main(int argc, char** argv) {
       std::ofstream(hist_prefix + "-cyclictest.hist") << ct_text;
   }
   if (!json_path.empty()) {
-    std::ofstream f(json_path);
-    f << j.dump(2) << "\n";
-    if (!f) {
-      std::fprintf(stderr, "cannot write %s\n", json_path.c_str());
+    if (!lauv::rt_tests::write_json(json_path, j))
       return 1;
-    }
   }
   return ours.stats.samples > 0 ? 0 : 1;
 }
