@@ -9,6 +9,7 @@
 #include <set>
 #include <thread>
 
+#include "eventually.hpp"
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/dds/topics.hpp"
 
@@ -21,23 +22,15 @@ DomainConfig test_domain() {
   return c;
 }
 
-template <class Pred>
-bool wait_until(Pred p, std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (p())
-      return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return p();
-}
+using daemon::test_support::eventually;
+constexpr std::chrono::seconds kTimeout{5};
 
 TEST(DdsEndpoint, WrittenSampleArrivesWithStampedHeader) {
   Participant p(test_domain());
   const std::string name = vehicle_topic("lauv_1", topic::kDepth);
   Writer<lauv_msg_DepthSensor> w(p, name, StreamKind::kSensor, {.reliable_sensors = true});
   Reader<lauv_msg_DepthSensor> r(p, name, StreamKind::kSensor, {.reliable_sensors = true});
-  ASSERT_TRUE(wait_until([&] { return w.matched() == 1; }));
+  ASSERT_TRUE(eventually([&] { return w.matched() == 1; }, kTimeout));
 
   lauv_msg_DepthSensor s{};
   std::strncpy(s.header.vehicle, "lauv_1", sizeof s.header.vehicle - 1);
@@ -49,11 +42,13 @@ TEST(DdsEndpoint, WrittenSampleArrivesWithStampedHeader) {
 
   lauv_msg_DepthSensor got[4]{};
   int n = 0;
-  ASSERT_TRUE(wait_until([&] {
-    const int k = r.take(std::span(got + n, 4 - n));
-    n += k > 0 ? k : 0;
-    return n == 2;
-  }));
+  ASSERT_TRUE(eventually(
+      [&] {
+        const int k = r.take(std::span(got + n, 4 - n));
+        n += k > 0 ? k : 0;
+        return n == 2;
+      },
+      kTimeout));
   EXPECT_STREQ(got[0].header.vehicle, "lauv_1");
   EXPECT_EQ(got[0].header.sim_time_ns, 123'000'000);
   EXPECT_EQ(got[0].header.seq, 1u);
@@ -68,7 +63,7 @@ TEST(DdsEndpoint, ReliableReaderDoesNotMatchBestEffortWriter) {
   Writer<lauv_msg_Imu> w(p, name, StreamKind::kSensor);  // best effort
   Reader<lauv_msg_Imu> best(p, name, StreamKind::kSensor);
   Reader<lauv_msg_Imu> reliable(p, name, StreamKind::kSensor, {.reliable_sensors = true});
-  ASSERT_TRUE(wait_until([&] { return best.matched() == 1; }));
+  ASSERT_TRUE(eventually([&] { return best.matched() == 1; }, kTimeout));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(reliable.matched(), 0u);
   EXPECT_EQ(w.matched(), 1u);
@@ -82,7 +77,7 @@ TEST(DdsEndpoint, LatchedTopicReachesALateReader) {
   ASSERT_TRUE(w.write(c));
   Reader<lauv_msg_SimClock> late(p, topic::kClock, StreamKind::kLatched);
   lauv_msg_SimClock got{};
-  ASSERT_TRUE(wait_until([&] { return late.take_one(got); }));
+  ASSERT_TRUE(eventually([&] { return late.take_one(got); }, kTimeout));
   EXPECT_EQ(got.tick, 42);
 }
 
@@ -95,7 +90,7 @@ TEST(DdsEndpoint, WaitSetWakesOnDataAndOnWake) {
   EXPECT_EQ(ws.wait(std::chrono::milliseconds(20)), 0);  // nothing yet: times out
   ws.wake();
   EXPECT_GT(ws.wait(std::chrono::seconds(5)), 0);
-  ASSERT_TRUE(wait_until([&] { return w.matched() == 1; }));
+  ASSERT_TRUE(eventually([&] { return w.matched() == 1; }, kTimeout));
   lauv_msg_ThrusterCommand cmd{};
   cmd.command = 0.5;
   ASSERT_TRUE(w.write(cmd));

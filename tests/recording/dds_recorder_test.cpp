@@ -14,6 +14,7 @@
 #include <set>
 #include <thread>
 
+#include "eventually.hpp"
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/dds/topics.hpp"
 #include "lauv/idl/idl_schema.hpp"
@@ -39,16 +40,8 @@ dds::DomainConfig test_domain() {
   return c;
 }
 
-template <class Pred>
-bool eventually(Pred p, std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (p())
-      return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return p();
-}
+using daemon::test_support::eventually;
+constexpr std::chrono::seconds kTimeout{10};
 
 class DdsRecorderTest : public ::testing::Test {
  protected:
@@ -91,8 +84,9 @@ TEST_F(DdsRecorderTest, RecordsEveryKindOfStreamAsCdr) {
   dds::Writer<lauv_msg_SimClock> clock(p, dds::topic::kClock, dds::StreamKind::kLatched);
   dds::Writer<lauv_msg_ThrusterCommand> cmd(p, "lauv_1/thruster/command",
                                             dds::StreamKind::kCommand);
-  ASSERT_TRUE(eventually(
-      [&] { return depth.matched() == 1 && clock.matched() == 1 && cmd.matched() == 1; }));
+  ASSERT_TRUE(
+      eventually([&] { return depth.matched() == 1 && clock.matched() == 1 && cmd.matched() == 1; },
+                 kTimeout));
 
   constexpr int kDepth = 300;
   const std::int64_t before = dds::wall_time_ns();
@@ -112,7 +106,7 @@ TEST_F(DdsRecorderTest, RecordsEveryKindOfStreamAsCdr) {
   lauv_msg_ThrusterCommand t{};
   t.command = 0.75;
   ASSERT_TRUE(cmd.write(t));
-  ASSERT_TRUE(eventually([&] { return rec.total_recorded() == kDepth + 5 + 1; }))
+  ASSERT_TRUE(eventually([&] { return rec.total_recorded() == kDepth + 5 + 1; }, kTimeout))
       << rec.total_recorded();
   EXPECT_TRUE(rec.stop()) << rec.error();
   EXPECT_EQ(rec.recorded("lauv_1/depth"), static_cast<std::uint64_t>(kDepth));
@@ -171,15 +165,15 @@ TEST_F(DdsRecorderTest, PeriodicFlushMakesSamplesReadableBeforeStop) {
   const auto list = topics("lauv_2");
   DdsRecorder rec(p, list, path, {.flush_period = std::chrono::milliseconds(50)});
   dds::Writer<lauv_msg_DepthSensor> depth(p, "lauv_2/depth", dds::StreamKind::kSensor);
-  ASSERT_TRUE(eventually([&] { return depth.matched() == 1; }));
+  ASSERT_TRUE(eventually([&] { return depth.matched() == 1; }, kTimeout));
   for (int i = 0; i < 20; ++i) {
     lauv_msg_DepthSensor s{};
     s.depth = i;
     ASSERT_TRUE(depth.write(s));
   }
   // Without stop(): the file has no summary yet, but its chunks are readable.
-  ASSERT_TRUE(
-      eventually([&] { return read_mcap(path, {.keep_messages = false}).message_count == 20; }));
+  ASSERT_TRUE(eventually(
+      [&] { return read_mcap(path, {.keep_messages = false}).message_count == 20; }, kTimeout));
   const McapReadResult live = read_mcap(path, {.keep_messages = false});
   EXPECT_EQ(live.status, McapStatus::kTruncated);
   EXPECT_GE(live.valid_chunks, 1u);
