@@ -31,8 +31,8 @@ Status unlock_all_memory();
 /// serving large blocks by mmap (M_MMAP_MAX 0) and from giving threads arenas
 /// of their own (M_ARENA_MAX 1), then mallocs, touches every page and frees.
 /// Later allocations of every thread reuse those pages without faulting; call
-/// it from the main thread before the other threads start. Fails if the allocator is not glibc's or the memory is
-/// not available.
+/// it from the main thread before the other threads start. Fails if the allocator is not glibc's or
+/// the memory is not available.
 Status reserve_heap(std::size_t bytes);
 
 /// Page faults and context switches of the calling thread since it started
