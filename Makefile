@@ -8,7 +8,7 @@ SHELL := /bin/bash
 CMAKE ?= cmake
 CTEST ?= ctest
 
-.PHONY: deps build run test test-release test-asan test-tsan bench format format-check clean
+.PHONY: deps build run test test-release test-asan test-tsan test-arm64 bench format format-check clean
 
 deps:
 	@scripts/install-deps
@@ -39,6 +39,16 @@ test-tsan: build-tsan
 	$(CTEST) --preset tsan -j2
 
 test: test-release test-asan test-tsan
+
+# The aarch64 cross build (Debian's cross toolchain and arm64 libraries) with
+# its unit tests run under qemu-user; installs what is missing first
+# (docs/arm64.md). The tests that cannot run under qemu-user are labelled
+# no_qemu in the arm64 test preset's filter.
+test-arm64:
+	@scripts/install-deps-arm64
+	$(CMAKE) --preset arm64 >/dev/null
+	$(CMAKE) --build --preset arm64
+	$(CTEST) --preset arm64 -j2
 
 bench: build-release
 	build/release/bench/lauvsim-bench
