@@ -1,10 +1,12 @@
 # lauv_add_test(NAME SOURCES file... [LIBS lib...] [LABELS label...])
-# One GoogleTest executable; each TEST becomes its own ctest entry.
+# One GoogleTest executable; each TEST becomes its own ctest entry. Every test
+# sees tests/support/ (processes, DDS collectors, configuration texts).
 # Label "concurrency" marks tests that the tsan preset runs too.
 function(lauv_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} lauv::build_flags GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LAUV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set(props TIMEOUT 300)
@@ -25,3 +27,4 @@ add_subdirectory(daemon)
 add_subdirectory(systemd)
 add_subdirectory(rt_tests)
 add_subdirectory(bridge)
+add_subdirectory(golden)  # golden values per architecture (docs/arm64.md)

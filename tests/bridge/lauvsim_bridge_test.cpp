@@ -19,7 +19,7 @@
 namespace lauv::bridge {
 namespace {
 
-using namespace daemon::test_support;
+using namespace test_support;
 using namespace std::chrono_literals;
 
 class Bridge : public ::testing::Test {

@@ -22,7 +22,7 @@ DomainConfig test_domain() {
   return c;
 }
 
-using daemon::test_support::eventually;
+using test_support::eventually;
 constexpr std::chrono::seconds kTimeout{5};
 
 TEST(DdsEndpoint, WrittenSampleArrivesWithStampedHeader) {

@@ -14,5 +14,3 @@ lauv_add_test(recording_record_info_cli_test SOURCES record_info_cli_test.cpp
   LIBS lauv::recording nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_record_info_cli_test PRIVATE LAUVSIM_EXE="$<TARGET_FILE:lauvsim>")
 add_dependencies(recording_record_info_cli_test lauvsim)
-# eventually(): the polling helper the daemon and bridge tests use too.
-target_include_directories(recording_dds_recorder_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/daemon)

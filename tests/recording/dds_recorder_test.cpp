@@ -40,7 +40,7 @@ dds::DomainConfig test_domain() {
   return c;
 }
 
-using daemon::test_support::eventually;
+using test_support::eventually;
 constexpr std::chrono::seconds kTimeout{10};
 
 class DdsRecorderTest : public ::testing::Test {

@@ -26,7 +26,7 @@
 
 extern char** environ;
 
-namespace lauv::daemon::test_support {
+namespace lauv::test_support {
 
 using namespace std::chrono_literals;
 
@@ -247,4 +247,4 @@ inline std::string state_hash_of(const std::string& out) {
                     end == std::string::npos ? std::string::npos : end - at - key.size());
 }
 
-}  // namespace lauv::daemon::test_support
+}  // namespace lauv::test_support

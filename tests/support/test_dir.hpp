@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-namespace lauv::daemon::test_support {
+namespace lauv::test_support {
 
 inline std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -54,4 +54,4 @@ class TestDir {
   std::filesystem::path path_;
 };
 
-}  // namespace lauv::daemon::test_support
+}  // namespace lauv::test_support

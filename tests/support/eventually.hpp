@@ -7,7 +7,7 @@
 #include <functional>
 #include <thread>
 
-namespace lauv::daemon::test_support {
+namespace lauv::test_support {
 
 inline bool eventually(const std::function<bool()>& done,
                        std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
@@ -20,4 +20,4 @@ inline bool eventually(const std::function<bool()>& done,
   return true;
 }
 
-}  // namespace lauv::daemon::test_support
+}  // namespace lauv::test_support

@@ -16,7 +16,7 @@
 #include <optional>
 #include <string>
 
-namespace lauv::daemon::test_support {
+namespace lauv::test_support {
 
 struct Notification {
   std::string text;  // e.g. "READY=1", "STATUS=t=1.00s ...", "WATCHDOG=1"
@@ -90,4 +90,4 @@ class NotifyListener {
   bool bound_ = false;
 };
 
-}  // namespace lauv::daemon::test_support
+}  // namespace lauv::test_support

@@ -13,7 +13,7 @@
 
 #include "lauv/dds/endpoint.hpp"
 
-namespace lauv::daemon::test_support {
+namespace lauv::test_support {
 
 inline dds::DomainConfig test_domain(std::uint32_t id) {
   dds::DomainConfig d;
@@ -63,4 +63,4 @@ class Collector {
   std::thread thread_;
 };
 
-}  // namespace lauv::daemon::test_support
+}  // namespace lauv::test_support

@@ -12,7 +12,7 @@
 
 #include "test_dir.hpp"
 
-namespace lauv::daemon::test_support {
+namespace lauv::test_support {
 
 inline const std::string kVehicleFile = LAUV_SOURCE_DIR "/config/vehicles/lauv.yaml";
 inline const std::string kDeviceFile = LAUV_SOURCE_DIR "/config/devices/lauv.yaml";
@@ -105,4 +105,4 @@ inline const char* const kShortScenario =
     "  - {t: 1.2, vehicle: lauv_1, fins_deg: [5, 0, -5, 0]}\n"
     "  - {t: 1.5, vehicle: lauv_1, thruster: 0.3}\n";
 
-}  // namespace lauv::daemon::test_support
+}  // namespace lauv::test_support
