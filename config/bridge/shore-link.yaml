@@ -14,8 +14,9 @@ shore_side:              # the radio link's domain
 # radio modem shares its air time). 1000 B/s for a 19.2 kbit/s modem (2400
 # B/s raw): the rest is left to the UDP/IP and RTPS headers (about 80 B per
 # sample), the acknowledgements of the latched writers and discovery
-# (docs/shore.md). The topics below need 740 B/s: truth 204 + gps 100 + dvl 84
-# + thruster/state 84 + fins/state 132 + telemetry 136 B per sample, at 1 Hz.
+# (docs/shore.md). The topics below need 834 B/s: truth 204 + depth 60 + gps
+# 100 + dvl 84 + thruster/state 84 + fins/state 132 + telemetry 136 B per
+# sample at 1 Hz, and lbl 68 B at 0.5 Hz.
 budget_bytes_per_s: 1000
 report_period_s: 10      # how often the bytes/s line is logged
 
@@ -24,8 +25,10 @@ report_period_s: 10      # how often the bytes/s line is logged
 # starts late sees the last value at once) or best_effort.
 to_shore:
   - {topic: truth, rate_hz: 1}              # the state (position, attitude, velocities)
+  - {topic: depth, rate_hz: 1}              # the depth sensor, as the vehicle measures it
   - {topic: gps, rate_hz: 1}                # sensor health: fix, satellites
   - {topic: dvl, rate_hz: 1}                # sensor health: bottom lock
+  - {topic: lbl, rate_hz: 0.5}              # one range per 2 s ping, each beacon in turn
   - {topic: thruster/state, rate_hz: 1}     # actuator mode, rpm, accepted/rejected
   - {topic: fins/state, rate_hz: 1}
   - {topic: lauvsim/telemetry, rate_hz: 1}  # the daemon's load and latency figures

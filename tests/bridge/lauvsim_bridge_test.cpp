@@ -10,11 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "config_text.hpp"
-#include "daemon_process.hpp"
 #include "dds_collector.hpp"
 #include "eventually.hpp"
-#include "test_dir.hpp"
+#include "shore_link.hpp"
 
 namespace lauv::bridge {
 namespace {
@@ -24,32 +22,14 @@ using namespace std::chrono_literals;
 
 class Bridge : public ::testing::Test {
  protected:
-  /// The shipped bridge profile with absolute Cyclone profile paths.
-  static std::string bridge_text() {
-    std::string t = read_text(LAUV_SOURCE_DIR "/config/bridge/shore-link.yaml");
-    t = replace_once(t, "../cyclonedds/vehicle-local.xml",
-                     LAUV_SOURCE_DIR "/config/cyclonedds/vehicle-local.xml");
-    return replace_once(t, "../cyclonedds/shore-link.xml",
-                        LAUV_SOURCE_DIR "/config/cyclonedds/shore-link.xml");
-  }
+  static std::string bridge_text() { return shore_bridge_text(); }
   std::unique_ptr<DaemonProcess> start_daemon(int domain) {
-    std::string t = with_dds(set_key(default_config_text(), "mode:", "fast"), domain);
-    t = set_key(t, "speed:", "1.0");
-    LaunchOptions o;
-    o.args = {"--config", dir_.write("lauvsimd.yaml", t).string()};
-    return std::make_unique<DaemonProcess>(dir_.path(), o);
+    return start_shore_daemon(dir_, shore_daemon_text(domain));
   }
   std::unique_ptr<DaemonProcess> start_bridge(const std::string& text, int vehicle_domain,
                                               int shore_domain, std::vector<std::string> extra,
                                               const std::string& name = "bridge") {
-    LaunchOptions o;
-    o.exe = BRIDGE_EXE;
-    o.name = name;
-    o.args = {"--config",         dir_.write("bridge.yaml", text).string(),
-              "--vehicle-domain", std::to_string(vehicle_domain),
-              "--shore-domain",   std::to_string(shore_domain)};
-    o.args.insert(o.args.end(), extra.begin(), extra.end());
-    return std::make_unique<DaemonProcess>(dir_.path(), o);
+    return test_support::start_bridge(dir_, text, vehicle_domain, shore_domain, extra, name);
   }
   static void stop_and_expect_exit_0(DaemonProcess& p) {
     p.signal(SIGTERM);
@@ -116,6 +96,8 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
   EXPECT_GE(truth.size() - counts[0].at_start, 2u) << "truth at 2 Hz over 4 s";
   for (const auto& s : truth.samples())
     EXPECT_STREQ(s.header.vehicle, "lauv_1");  // forwarded unchanged
+  for (const auto& s : telemetry.samples())
+    EXPECT_STREQ(s.header.vehicle, "lauv_1");  // daemon-wide ("" on the vehicle): named
 
   // The abort: written on the shore domain, seen on the vehicle's.
   {
@@ -137,7 +119,7 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
 
   // The summary agrees with what arrived: every shore sample was sent.
   const nlohmann::json j = nlohmann::json::parse(read_text(summary));
-  ASSERT_EQ(j["topics"].size(), 7u);
+  ASSERT_EQ(j["topics"].size(), 9u);  // the profile's 8 to the shore and the abort
   std::map<std::string, nlohmann::json> by_topic;
   for (const auto& t : j["topics"])
     by_topic[t["topic"].get<std::string>()] = t;

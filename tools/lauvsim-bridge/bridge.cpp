@@ -3,14 +3,18 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include <cmath>
+#include <cstring>
+
+#include "lauv/dds/message_types.hpp"
 
 namespace lauv::bridge {
 
 struct Bridge::Link {
   const dds::TopicSpec* spec = nullptr;
   dds::Entity source_topic, reader, sink_topic, writer;
-  void* latest = nullptr;  // one sample of the descriptor's size
-  bool fresh = false;      // latest not yet sent
+  void* latest = nullptr;      // one sample of the descriptor's size
+  bool fresh = false;          // latest not yet sent
+  bool stamp_vehicle = false;  // a daemon-wide topic going to the shore
   std::uint32_t latest_bytes = 0;
   Clock::duration period{};
   Clock::time_point next_send{};
@@ -32,6 +36,16 @@ dds::Entity topic(const dds::Participant& p, const Route& r) {
   return dds::Entity(dds::check(
       dds_create_topic(p.handle(), r.spec->descriptor, r.topic.c_str(), nullptr, nullptr),
       ("create topic " + r.topic).c_str()));
+}
+
+// Every lauv message starts with its Header (idl/lauv/msg/header.idl), so
+// the sample's first member is one. A daemon-wide sample (telemetry, clock)
+// has an empty vehicle; on the shore, where several vehicles' bridges meet,
+// the bridge names the vehicle it came from.
+void stamp_vehicle(void* sample, const std::string& vehicle) noexcept {
+  auto* header = static_cast<lauv_msg_Header*>(sample);
+  if (header->vehicle[0] == '\0')
+    std::strncpy(header->vehicle, vehicle.c_str(), sizeof header->vehicle - 1);
 }
 
 }  // namespace
@@ -59,6 +73,7 @@ Bridge::Bridge(const BridgeConfig& config)
                                      (to_shore ? shore_qos : vehicle_qos).get(), nullptr),
                    ("create writer " + r.topic).c_str()));
     l->latest = dds_alloc(r.spec->descriptor->m_size);
+    l->stamp_vehicle = to_shore && !r.spec->per_vehicle;
     l->period =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / r.rate_hz));
     links_.push_back(std::move(l));
@@ -86,6 +101,8 @@ void Bridge::poll(Clock::time_point now) noexcept {
       if (info.valid_data) {
         dds_sample_free(l.latest, l.spec->descriptor, DDS_FREE_CONTENTS);
         if (ddsi_serdata_to_sample(sd, l.latest, nullptr, nullptr)) {
+          if (l.stamp_vehicle)
+            stamp_vehicle(l.latest, config_.vehicle);
           l.latest_bytes = ddsi_serdata_size(sd);
           l.fresh = true;
           ++s.received;

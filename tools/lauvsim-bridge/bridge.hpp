@@ -11,6 +11,10 @@
 // 0.10 a serdata belongs to its domain's sertype, and the two sides are two
 // domains.)
 //
+// A daemon-wide sample sent to the shore (lauvsim/telemetry) gets the
+// bridge's vehicle name in its empty header.vehicle, so a shore console that
+// sees several vehicles' bridges can tell whose daemon it describes.
+//
 // The bridge only reads on the vehicle side, except for the short to_vehicle
 // list (the abort), written with the catalogue's keep-last QoS, so it never
 // blocks the daemon; on the shore side its writers are keep-last 1, so a
