@@ -2,3 +2,4 @@
 add_subdirectory(lauvsim)
 add_subdirectory(lauvsim-autopilot)
 add_subdirectory(lauvsim-bridge)
+add_subdirectory(lauvsim-console)

@@ -1,0 +1,190 @@
+// lauvsim-console between real processes, in its script form (--lines and
+// --abort): lauvsimd on a vehicle domain, lauvsim-bridge to a shore domain,
+// the console on the shore domain. Domains 180..183.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "dds_collector.hpp"
+#include "eventually.hpp"
+#include "shore_link.hpp"
+
+namespace lauv::console {
+namespace {
+
+using namespace test_support;
+using namespace std::chrono_literals;
+using Fields = std::map<std::string, std::string>;
+
+// "k=v k=v ..." of the newest complete line of `out`; empty if none.
+Fields last_line(const std::string& out) {
+  const std::size_t end = out.rfind('\n');
+  if (end == std::string::npos)
+    return {};
+  const std::size_t found = end == 0 ? std::string::npos : out.rfind('\n', end - 1);
+  const std::size_t begin = found == std::string::npos ? 0 : found + 1;
+  std::istringstream in(out.substr(begin, end - begin));
+  Fields f;
+  for (std::string kv; in >> kv;) {
+    const std::size_t eq = kv.find('=');
+    if (eq != std::string::npos)
+      f[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return f;
+}
+
+double sim_time(const Fields& f) {
+  const auto it = f.find("t");
+  return it == f.end() || it->second == "-" ? -1.0 : std::stod(it->second);
+}
+
+class ConsoleLines : public ::testing::Test {
+ protected:
+  std::unique_ptr<DaemonProcess> start_console(std::vector<std::string> args,
+                                               const std::string& name) {
+    LaunchOptions o;
+    o.exe = CONSOLE_EXE;
+    o.name = name;
+    o.args = std::move(args);
+    return std::make_unique<DaemonProcess>(dir_.path(), o);
+  }
+  static void stop_and_expect_exit_0(DaemonProcess& p) {
+    p.signal(SIGTERM);
+    const auto s = p.wait();
+    ASSERT_TRUE(s) << "did not stop";
+    EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << p.err();
+  }
+  static void kill(DaemonProcess& p) {
+    p.signal(SIGKILL);
+    const auto s = p.wait();
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->signal, SIGKILL);
+  }
+  TestDir dir_;
+};
+
+// A killed console leaves the daemon and the bridge running and a new one
+// picks the view up; a killed bridge turns the running console's streams
+// stale, and a new bridge makes them fresh again, with nothing restarted on
+// the vehicle.
+TEST_F(ConsoleLines, ViewResumesAfterTheConsoleOrTheBridgeIsKilled) {
+  constexpr int kVehicle = 180, kShore = 181;
+  auto d = start_shore_daemon(dir_, shore_daemon_text(kVehicle));
+  auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore, {}, "bridge-1");
+  const std::vector<std::string> args{"--lines", "--domain", std::to_string(kShore)};
+  auto fresh_after = [](DaemonProcess& c, double t) {
+    Fields f = last_line(c.out());
+    return f["vehicle"] == "lauv_1" && f["stale"] == "none" && f["thruster"] == "IDLE" &&
+           f["depth"] != "-" && sim_time(f) > t;
+  };
+
+  auto c1 = start_console(args, "console-1");
+  ASSERT_TRUE(eventually([&] { return fresh_after(*c1, 0.0); }, 30s)) << c1->out() << c1->err();
+  const double t1 = sim_time(last_line(c1->out()));
+  kill(*c1);
+  std::this_thread::sleep_for(1s);
+  ASSERT_FALSE(d->poll()) << "lauvsimd ended with the console: " << d->err();
+  ASSERT_FALSE(b->poll()) << "the bridge ended with the console: " << b->err();
+
+  auto c2 = start_console(args, "console-2");
+  ASSERT_TRUE(eventually([&] { return fresh_after(*c2, t1); }, 30s)) << c2->out() << c2->err();
+
+  kill(*b);
+  ASSERT_TRUE(eventually(
+      [&] { return last_line(c2->out())["stale"].find("truth") != std::string::npos; }, 30s))
+      << c2->out();
+  const double t2 = sim_time(last_line(c2->out()));
+  ASSERT_FALSE(c2->poll()) << "the console ended with the bridge: " << c2->err();
+  ASSERT_FALSE(d->poll()) << "lauvsimd ended with the bridge: " << d->err();
+
+  auto b2 = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore, {}, "bridge-2");
+  ASSERT_TRUE(eventually([&] { return fresh_after(*c2, t2); }, 30s)) << c2->out() << b2->err();
+  stop_and_expect_exit_0(*c2);
+  stop_and_expect_exit_0(*b2);
+  stop_and_expect_exit_0(*d);
+}
+
+// `lauvsim-console --abort` on the shore domain: the bridge carries it to the
+// vehicle, the thruster driver stops the propeller although the controller
+// keeps commanding it, and the console exits 0 once the vehicle confirms.
+TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
+  constexpr int kVehicle = 182, kShore = 183;
+  dds::Participant vehicle(test_domain(kVehicle));
+  Collector<lauv_msg_ThrusterState> state(vehicle, "lauv_1/thruster/state");
+  dds::Writer<lauv_msg_ThrusterCommand> cmd(vehicle, "lauv_1/thruster/command",
+                                            dds::StreamKind::kCommand);
+  auto d = start_shore_daemon(dir_, shore_daemon_text(kVehicle));
+  auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore);
+  ASSERT_TRUE(eventually([&] { return cmd.matched() > 0; }, 30s)) << d->err();
+
+  std::atomic<bool> stop{false};
+  std::thread controller([&] {  // 10 Hz, inside the 0.5 s failsafe timeout
+    lauv_msg_ThrusterCommand c{};
+    std::strncpy(c.header.vehicle, "lauv_1", sizeof c.header.vehicle - 1);
+    c.command = 0.8;
+    while (!stop.load()) {
+      cmd.write(c);
+      std::this_thread::sleep_for(100ms);
+    }
+  });
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto s = state.samples();
+        return !s.empty() && s.back().mode == lauv_msg_ACTUATOR_ACTIVE && s.back().rpm > 500;
+      },
+      30s))
+      << d->err();
+  const double running_rpm = state.samples().back().rpm;
+
+  auto a = start_console({"--abort", "lauv_1", "--domain", std::to_string(kShore), "--reason",
+                          "abort from the shore (test)"},
+                         "console-abort");
+  const auto s = a->wait();
+  ASSERT_TRUE(s) << "the abort did not finish";
+  EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << a->out() << a->err();
+  EXPECT_NE(a->out().find("abort lauv_1: confirmed, thruster ABORTED"), std::string::npos)
+      << a->out();
+  EXPECT_TRUE(d->wait_for_log("ABORT received (abort from the shore (test))")) << d->err();
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto last = state.samples().back();
+        return last.mode == lauv_msg_ACTUATOR_ABORTED && last.command == 0.0 &&
+               last.rpm < 0.05 * running_rpm;
+      },
+      30s))
+      << "rpm " << state.samples().back().rpm << " of " << running_rpm;
+  stop.store(true);
+  controller.join();
+  ASSERT_FALSE(d->poll()) << d->err();
+  stop_and_expect_exit_0(*b);
+  stop_and_expect_exit_0(*d);
+}
+
+// Bad use: a clear line and exit 2, with nothing half started.
+TEST_F(ConsoleLines, RefusesBadVehicleNamesAndAScreenWithoutATerminal) {
+  auto bad = start_console({"--lines", "--vehicle", "lauv-1", "--domain", "181"}, "bad-name");
+  auto s = bad->wait();
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
+  EXPECT_NE(bad->err().find("'lauv-1' is not a vehicle name"), std::string::npos) << bad->err();
+
+  auto no_tty = start_console({"--domain", "181"}, "no-tty");  // stdout is a file here
+  s = no_tty->wait();
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
+  EXPECT_NE(no_tty->err().find("not a terminal; use --lines"), std::string::npos) << no_tty->err();
+
+  auto both = start_console({"--lines", "--abort", "lauv_1"}, "both");
+  s = both->wait();
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->exited && s->code != 0) << s->describe();
+  EXPECT_NE(both->err().find("excludes"), std::string::npos) << both->err();
+}
+
+}  // namespace
+}  // namespace lauv::console

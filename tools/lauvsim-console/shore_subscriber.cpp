@@ -1,0 +1,123 @@
+#include "shore_subscriber.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "lauv/dds/topics.hpp"
+
+namespace lauv::console {
+
+namespace topic = dds::topic;
+
+struct ShoreSubscriber::VehicleReaders {
+  VehicleReaders(const dds::Participant& p, const std::string& v)
+      : truth(p, dds::vehicle_topic(v, topic::kGroundTruth), dds::StreamKind::kSensor),
+        depth(p, dds::vehicle_topic(v, topic::kDepth), dds::StreamKind::kSensor),
+        gps(p, dds::vehicle_topic(v, topic::kGps), dds::StreamKind::kSensor),
+        dvl(p, dds::vehicle_topic(v, topic::kDvl), dds::StreamKind::kSensor),
+        lbl(p, dds::vehicle_topic(v, topic::kLbl), dds::StreamKind::kSensor),
+        thruster(p, dds::vehicle_topic(v, topic::kThrusterState), dds::StreamKind::kSensor),
+        fins(p, dds::vehicle_topic(v, topic::kFinState), dds::StreamKind::kSensor) {}
+
+  dds::Reader<lauv_msg_GroundTruth> truth;
+  dds::Reader<lauv_msg_DepthSensor> depth;
+  dds::Reader<lauv_msg_Gps> gps;
+  dds::Reader<lauv_msg_Dvl> dvl;
+  dds::Reader<lauv_msg_LblRange> lbl;
+  dds::Reader<lauv_msg_ThrusterState> thruster;
+  dds::Reader<lauv_msg_FinState> fins;
+};
+
+namespace {
+
+// Takes everything `r` holds into `v`; returns the count.
+template <class T, class Apply>
+std::size_t drain(dds::Reader<T>& r, Apply apply) {
+  T buf[16];
+  std::size_t total = 0;
+  for (int n; (n = r.take(buf)) > 0;) {
+    for (int i = 0; i < n; ++i)
+      apply(buf[i]);
+    total += static_cast<std::size_t>(n);
+  }
+  return total;
+}
+
+// "<vehicle>/<device>" for a device stream the daemon publishes: the vehicle.
+std::string vehicle_of(const char* topic_name) {
+  const std::string name = topic_name;
+  const std::size_t slash = name.find('/');
+  if (slash == std::string::npos || slash == 0)
+    return {};
+  const dds::TopicSpec* spec = dds::find_topic(std::string_view(name).substr(slash + 1));
+  if (spec == nullptr || !spec->per_vehicle || spec->direction != dds::Direction::kDaemonPublishes)
+    return {};
+  return name.substr(0, slash);
+}
+
+}  // namespace
+
+ShoreSubscriber::ShoreSubscriber(const dds::DomainConfig& domain)
+    : participant_(domain),
+      publications_(
+          dds::check(dds_create_reader(participant_.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION,
+                                       nullptr, nullptr),
+                     "create DCPSPublication reader")),
+      telemetry_(participant_, topic::kTelemetry, dds::StreamKind::kSensor) {}
+
+ShoreSubscriber::~ShoreSubscriber() = default;
+
+bool ShoreSubscriber::watch(const std::string& vehicle, ViewSet& views) {
+  if (readers_.count(vehicle) != 0)
+    return true;
+  if (!valid_vehicle_name(vehicle))
+    return false;
+  if (readers_.size() >= kMaxVehicles) {
+    if (refused_++ == 0)
+      spdlog::warn("console: following {} vehicles already; '{}' and later ones are not shown",
+                   kMaxVehicles, vehicle);
+    return false;
+  }
+  readers_.emplace(vehicle, std::make_unique<VehicleReaders>(participant_, vehicle));
+  views.vehicle(vehicle);
+  return true;
+}
+
+void ShoreSubscriber::discover(ViewSet& views) {
+  constexpr int kBatch = 16;
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  for (;;) {
+    const int n = dds_take(publications_.handle(), samples, infos, kBatch, kBatch);
+    if (n <= 0)
+      break;
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data)
+        continue;
+      const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      const std::string v = vehicle_of(ep->topic_name);
+      if (!v.empty() && readers_.count(v) == 0 && watch(v, views))
+        spdlog::info("console: found vehicle '{}' (publishes {})", v, ep->topic_name);
+    }
+    dds_return_loan(publications_.handle(), samples, n);
+  }
+}
+
+std::size_t ShoreSubscriber::poll(ViewSet& views, Clock::time_point now) {
+  discover(views);
+  std::size_t n = 0;
+  for (auto& [name, r] : readers_) {
+    VehicleView& v = views.vehicle(name);
+    auto into = [&](const auto& m) { v.apply(m, now); };
+    n += drain(r->truth, into);
+    n += drain(r->depth, into);
+    n += drain(r->gps, into);
+    n += drain(r->dvl, into);
+    n += drain(r->lbl, into);
+    n += drain(r->thruster, into);
+    n += drain(r->fins, into);
+  }
+  n += drain(telemetry_, [&](const lauv_msg_DaemonTelemetry& m) { views.apply_telemetry(m, now); });
+  return n;
+}
+
+}  // namespace lauv::console
