@@ -3,6 +3,7 @@
 #                     one `systemd-analyze verify/security` check (tests/systemd)
 #   lauvsim.sysusers  its system user, installed as sysusers.d/lauvsim.conf
 #   lauvsimd.default  /etc/default/lauvsimd, extra command-line options
+#   lauvsim-bridge.service  the shore bridge's unit (docs/shore.md)
 # No tmpfiles.d file: the unit's StateDirectory=/LogsDirectory= create
 # /var/lib/lauvsim and /var/log/lauvsim with the right owner at each start.
 include(${PROJECT_SOURCE_DIR}/cmake/lauv_install_dirs.cmake)
@@ -13,5 +14,8 @@ install(FILES lauvsim.sysusers DESTINATION ${LAUV_INSTALL_SYSUSERSDIR}
   RENAME lauvsim.conf COMPONENT lauvsim-systemd)
 lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsimd.default
   ${LAUV_INSTALL_DEFAULTDIR} lauvsimd lauvsim-systemd)
-install(FILES ${PROJECT_SOURCE_DIR}/docs/deployment.md DESTINATION ${CMAKE_INSTALL_DOCDIR}
-  COMPONENT lauvsim-systemd)
+lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsim-bridge.service
+  ${LAUV_INSTALL_UNITDIR} lauvsim-bridge.service lauvsim-systemd
+  "/usr/bin/lauvsim-bridge" "${CMAKE_INSTALL_FULL_BINDIR}/lauvsim-bridge")
+install(FILES ${PROJECT_SOURCE_DIR}/docs/deployment.md ${PROJECT_SOURCE_DIR}/docs/shore.md
+  DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT lauvsim-systemd)

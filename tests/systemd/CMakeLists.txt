@@ -20,6 +20,11 @@ if(NOT LAUV_SANITIZER)
   lauv_add_script_test(systemd.syscalls_within_the_filter check_syscalls.sh
     ${unit} $<TARGET_FILE:lauvsimd> ${config})
 endif()
+if(NOT LAUV_SANITIZER)  # the system call trace, as for lauvsimd above
+  lauv_add_script_test(systemd.bridge_unit check_bridge_unit.sh
+    ${PROJECT_SOURCE_DIR}/systemd/lauvsim-bridge.service $<TARGET_FILE:lauvsim-bridge> ${unit}
+    ${PROJECT_SOURCE_DIR})
+endif()
 lauv_add_script_test(systemd.realtime_without_capabilities check_unprivileged_realtime.sh
   $<TARGET_FILE:lauvsimd> ${PROJECT_SOURCE_DIR}/config)
 lauv_add_script_test(systemd.install_layout check_install.sh

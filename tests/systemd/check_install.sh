@@ -29,11 +29,12 @@ guard=$tmp/guard prefix=$tmp/prefix
 DESTDIR=$guard "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install1.log"
 p=$guard$prefix
 if [[ $configured == /usr ]]; then etc=$guard/etc; else etc=$p/etc; fi
-for f in sbin/lauvsimd bin/lauvsim; do
+for f in sbin/lauvsimd bin/lauvsim bin/lauvsim-bridge bin/lauvsim-console; do
   [[ -x $p/$f ]] || bad "$f is not installed (or not executable)"
 done
-for f in lib/systemd/system/lauvsimd.service lib/sysusers.d/lauvsim.conf \
-  share/lauvsim/scenarios/dive.yaml share/doc/lauvsim/deployment.md; do
+for f in lib/systemd/system/lauvsimd.service lib/systemd/system/lauvsim-bridge.service \
+  lib/sysusers.d/lauvsim.conf share/lauvsim/scenarios/dive.yaml share/doc/lauvsim/deployment.md \
+  share/doc/lauvsim/shore.md; do
   [[ -f $p/$f ]] || bad "$f is not installed"
 done
 for f in default/lauvsimd lauvsim/lauvsimd.yaml lauvsim/vehicles/lauv.yaml; do
@@ -50,6 +51,10 @@ got=$(grep '^ExecStart=' "$unit" || true)
 want="EnvironmentFile=-$final_etc/default/lauvsimd"
 got=$(grep '^EnvironmentFile=' "$unit" || true)
 [[ $got == "$want" ]] || bad "installed unit has '$got', want '$want'"
+want="ExecStart=$configured/bin/lauvsim-bridge --config $final_etc/lauvsim/bridge/shore-link.yaml"
+got=$(grep '^ExecStart=' "$p/lib/systemd/system/lauvsim-bridge.service" || true)
+[[ $got == "$want" ]] || bad "installed bridge unit has '$got', want '$want'"
+[[ -f $etc/lauvsim/bridge/shore-link.yaml ]] || bad "sysconfdir/lauvsim/bridge/shore-link.yaml is not installed"
 
 yaml=$etc/lauvsim/lauvsimd.yaml
 if [[ -x $p/sbin/lauvsimd && -f $yaml ]]; then

@@ -20,27 +20,11 @@ listener=
 cleanup() { [[ -n $listener ]] && kill "$listener" 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT
 
-# The unit's filter, read from the unit: allow lists and ~deny lists in order.
-expand() {  # a group or a call -> the calls, recursively
-  if [[ $1 == @* ]]; then
-    systemd-analyze syscall-filter --no-pager "$1" | sed -n 's/^    \([^# ].*\)$/\1/p' |
-      while read -r x; do expand "$x"; done
-  else
-    echo "$1"
-  fi
-}
-: >"$tmp/allowed"
-while read -r line; do
-  if [[ $line == '~'* ]]; then
-    for g in ${line#\~}; do expand "$g"; done | sort -u >"$tmp/deny"
-    comm -23 <(sort -u "$tmp/allowed") "$tmp/deny" >"$tmp/allowed.new"
-  else
-    for g in $line; do expand "$g"; done | cat - "$tmp/allowed" | sort -u >"$tmp/allowed.new"
-  fi
-  mv "$tmp/allowed.new" "$tmp/allowed"
-done < <(sed -n 's/^SystemCallFilter=//p' "$unit")
-echo "the unit allows $(wc -l <"$tmp/allowed") system calls"
-[[ -s $tmp/allowed ]] || { echo "FAIL: no SystemCallFilter= allow list in $unit"; exit 1; }
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+source "$(dirname "$0")/unit_checks.sh"
+allowed_syscalls "$unit" "$tmp/allowed"
+((fail == 0)) || exit 1
 
 # A notify socket that only listens, so READY/STATUS/WATCHDOG take their
 # real path.
@@ -82,15 +66,7 @@ set -e
 echo "lauvsimd under strace exited $rc"
 [[ $rc -eq 0 ]] || { cat "$tmp/daemon.log"; echo "FAIL: lauvsimd exited $rc"; exit 1; }
 
-sed -n 's/^[0-9]\+ \+\([a-z_0-9]\+\)(.*/\1/p' "$tmp/strace" | sort -u >"$tmp/used"
 # execve runs before the filter is in place for the first one; it is in
 # @system-service anyway and listed like the rest.
-echo "lauvsimd used $(wc -l <"$tmp/used") distinct system calls:"
-tr '\n' ' ' <"$tmp/used"
-echo
-missing=$(comm -23 "$tmp/used" "$tmp/allowed")
-if [[ -n $missing ]]; then
-  echo "FAIL: used but not allowed by the unit's SystemCallFilter=: $missing"
-  exit 1
-fi
-echo "all allowed"
+used_within "$tmp/strace" "$tmp/allowed" lauvsimd
+exit $fail

@@ -16,6 +16,7 @@ if ! command -v systemd-analyze >/dev/null; then
 fi
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
+source "$(dirname "$0")/unit_checks.sh"
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -23,29 +24,8 @@ trap 'rm -rf "$tmp"' EXIT
 grep -q '^ExecStart=/usr/sbin/lauvsimd ' "$unit" || bad "ExecStart= does not start /usr/sbin/lauvsimd"
 sed "s|^ExecStart=/usr/sbin/lauvsimd |ExecStart=$binary |" "$unit" >"$tmp/lauvsimd.service"
 
-echo "== systemd-analyze verify (ExecStart=$binary)"
-set +e
-verify_out=$(systemd-analyze verify "$tmp/lauvsimd.service" 2>&1)
-verify_rc=$?
-set -e
-echo "${verify_out:-(no output)}"
-[[ $verify_rc -eq 0 ]] || bad "systemd-analyze verify exited $verify_rc"
-# Other units on the machine may draw remarks; none may be about this one.
-if grep -q 'lauvsimd' <<<"$verify_out"; then bad "systemd-analyze verify complains about the unit"; fi
-
-echo "== systemd-analyze security --offline=yes"
-security_out=$(systemd-analyze security --offline=yes --no-pager "$unit" 2>&1) ||
-  bad "systemd-analyze security exited $?"
-grep -E '^(✗|→)' <<<"$security_out" || true
-score=$(sed -n 's/.*Overall exposure level for lauvsimd\.service: \([0-9.]*\).*/\1/p' <<<"$security_out")
-if [[ -z $score ]]; then
-  echo "$security_out"
-  bad "no 'Overall exposure level for lauvsimd.service' line"
-elif awk -v s="$score" -v m="$max_exposure" 'BEGIN { exit !(s <= m) }'; then
-  echo "exposure $score <= $max_exposure"
-else
-  bad "exposure $score > $max_exposure"
-fi
+verify_unit "$tmp/lauvsimd.service" lauvsimd
+security_at_most "$unit" "$max_exposure"
 
 echo "== the unit and config/lauvsimd.yaml agree"
 value() { sed -n "s/^$1=//p" "$unit" | tail -n1; }

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The bridge's unit as shipped: `systemd-analyze verify` has no complaint
+# about it, `security --offline` scores <= 1.5, it is the supervisor the
+# bridge needs (always restarted, never giving up, not bound to the daemon,
+# no real time), it runs as the daemon's user, it names the installed profile,
+# and every system call the bridge makes in service (strace through start,
+# both domains, SIGTERM) is allowed by its SystemCallFilter=.
+#   check_bridge_unit.sh UNIT BRIDGE_BINARY DAEMON_UNIT SOURCE_DIR
+# Exit 77 (skip) only without systemd-analyze or strace.
+set -euo pipefail
+unit=$1 binary=$2 daemon_unit=$3 source=$4
+max_exposure=1.5
+for t in systemd-analyze strace; do
+  command -v $t >/dev/null || { echo "SKIP: $t not found (scripts/install-deps)"; exit 77; }
+done
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+source "$(dirname "$0")/unit_checks.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+exec_start='ExecStart=/usr/bin/lauvsim-bridge --config /etc/lauvsim/bridge/shore-link.yaml'
+grep -qx "$exec_start" "$unit" || bad "ExecStart= is not '$exec_start'"
+# The profile it names is the one config/CMakeLists.txt installs there.
+[[ -f $source/config/bridge/shore-link.yaml ]] || bad "config/bridge/shore-link.yaml is missing"
+sed "s|^ExecStart=/usr/bin/lauvsim-bridge |ExecStart=$binary |" "$unit" >"$tmp/lauvsim-bridge.service"
+verify_unit "$tmp/lauvsim-bridge.service" lauvsim-bridge
+security_at_most "$unit" "$max_exposure"
+
+echo "== supervision and identity"
+value() { sed -n "s/^$1=//p" "$2" | tail -n1; }
+[[ $(value Restart "$unit") == always ]] || bad "not Restart=always: a lost link must not end it"
+[[ $(value StartLimitIntervalSec "$unit") == 0 ]] || bad "StartLimitIntervalSec is not 0: it would give up"
+for k in Requires BindsTo PartOf; do
+  [[ -z $(value $k "$unit") ]] || bad "$k= ties it to another unit's restarts"
+done
+[[ $(value RestrictRealtime "$unit") == yes ]] || bad "RestrictRealtime= is not yes: it needs no real time"
+[[ $(value User "$unit") == "$(value User "$daemon_unit")" ]] || bad "User= differs from lauvsimd's"
+
+echo "== system calls in service"
+allowed_syscalls "$unit" "$tmp/allowed"
+strace -f -qq -o "$tmp/strace" "$binary" --config "$source/config/bridge/shore-link.yaml" \
+  --vehicle-domain 203 --shore-domain 204 --report-period 1 >"$tmp/bridge.log" 2>&1 &
+tracer=$!
+sleep 3
+pkill -TERM -P "$tracer" || true
+set +e
+wait "$tracer"
+rc=$?
+set -e
+[[ $rc -eq 0 ]] || { cat "$tmp/bridge.log"; bad "lauvsim-bridge under strace exited $rc"; }
+used_within "$tmp/strace" "$tmp/allowed" lauvsim-bridge
+exit $fail
