@@ -19,37 +19,29 @@ bool is_stale(std::uint64_t count, double mean_interval_s, double age,
 }
 
 void VehicleView::apply(const lauv_msg_GroundTruth& m, Clock::time_point now) {
-  truth.update(m, now);
-  ++updates;
+  note(truth, m, now);
 }
 void VehicleView::apply(const lauv_msg_DepthSensor& m, Clock::time_point now) {
-  depth.update(m, now);
-  ++updates;
+  note(depth, m, now);
 }
 void VehicleView::apply(const lauv_msg_Gps& m, Clock::time_point now) {
-  gps.update(m, now);
-  ++updates;
+  note(gps, m, now);
 }
 void VehicleView::apply(const lauv_msg_Dvl& m, Clock::time_point now) {
-  dvl.update(m, now);
-  ++updates;
+  note(dvl, m, now);
 }
 void VehicleView::apply(const lauv_msg_LblRange& m, Clock::time_point now) {
   lbl[m.beacon_id].update(m, now);
-  lbl_any.update(m, now);
-  ++updates;
+  note(lbl_any, m, now);
 }
 void VehicleView::apply(const lauv_msg_ThrusterState& m, Clock::time_point now) {
-  thruster.update(m, now);
-  ++updates;
+  note(thruster, m, now);
 }
 void VehicleView::apply(const lauv_msg_FinState& m, Clock::time_point now) {
-  fins.update(m, now);
-  ++updates;
+  note(fins, m, now);
 }
 void VehicleView::apply(const lauv_msg_DaemonTelemetry& m, Clock::time_point now) {
-  telemetry.update(m, now);
-  ++updates;
+  note(telemetry, m, now);
 }
 
 bool VehicleView::lbl_stale(std::uint32_t beacon, Clock::time_point now,

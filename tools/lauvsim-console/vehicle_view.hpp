@@ -91,6 +91,13 @@ struct VehicleView {
   /// Every stream that has data and is stale at `now`, comma-separated
   /// ("depth,gps,lbl2"); empty when all are fresh.
   std::string stale_streams(Clock::time_point now, const StalePolicy& p) const;
+
+ private:
+  template <class T>
+  void note(Latest<T>& l, const T& m, Clock::time_point now) noexcept {
+    l.update(m, now);
+    ++updates;
+  }
 };
 
 /// True if `name` can be a vehicle's topic prefix: letters, digits and _,
