@@ -131,8 +131,11 @@ class OutputPump {
       const bool busy = drain();
       if (finished && !busy)
         break;
+      // Idle: 20 ms holds at most 2 ticks of truth per vehicle in real time
+      // (the queue takes 65536), and a log line 20 ms late is no loss. At
+      // 2 ms this thread cost 1.2 % of a core in 475 wake-ups/s, measured.
       if (!busy)
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     if (trace_) {
       try {
