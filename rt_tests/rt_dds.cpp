@@ -6,9 +6,7 @@
 // step between consecutive samples) and the loss (gaps in header.seq). Then
 // the baseline of the same machine: ddsperf ping/pong through the loopback
 // profile (config/cyclonedds/vehicle-local.xml), one-way = round trip / 2.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -28,10 +26,9 @@
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/dds/message_types.hpp"
 #include "lauv/dds/topics.hpp"
+#include "lauv/rt_tests/child_process.hpp"
 #include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -83,37 +80,6 @@ std::string replace_once(std::string text, const std::string& from, const std::s
   if (at == std::string::npos)
     throw std::runtime_error("config/lauvsimd.yaml: '" + from + "' not found");
   return text.replace(at, from.size(), to);
-}
-
-pid_t spawn(std::vector<std::string> args, const std::string& out_file,
-            const std::vector<std::string>& extra_env = {}) {
-  std::vector<char*> argv;
-  for (auto& a : args)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> env_store;
-  for (char** e = environ; *e; ++e)
-    env_store.emplace_back(*e);
-  env_store.insert(env_store.end(), extra_env.begin(), extra_env.end());
-  std::vector<char*> envp;
-  for (auto& e : env_store)
-    envp.push_back(e.data());
-  envp.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0)
-    return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 nlohmann::json topic_figures(const TopicProbe& t) {
@@ -216,10 +182,13 @@ int main(int argc, char** argv) {
   });
 
   const std::string daemon_log = std::string(dir) + "/lauvsimd.log";
-  const pid_t daemon = spawn({lauvsimd, "--config", cfg, "--mode", "realtime", "--duration",
-                              std::to_string(duration), "--domain", std::to_string(domain)},
-                             daemon_log);
-  int daemon_rc = daemon > 0 ? wait_exit(daemon) : -1;
+  rt_tests::SpawnOptions daemon_output;
+  daemon_output.output = daemon_log;
+  const pid_t daemon =
+      rt_tests::spawn({lauvsimd, "--config", cfg, "--mode", "realtime", "--duration",
+                       std::to_string(duration), "--domain", std::to_string(domain)},
+                      daemon_output);
+  int daemon_rc = daemon > 0 ? rt_tests::wait_exit(daemon) : -1;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last samples
   stop.store(true);
   ws.wake();
@@ -259,17 +228,24 @@ int main(int argc, char** argv) {
   const std::string pong_log = std::string(dir) + "/pong.log",
                     ping_log = std::string(dir) + "/ping.log";
   const std::string d = std::to_string(perf_domain);
-  const pid_t pong =
-      spawn({"ddsperf", "-D", std::to_string(duration + 2), "-i", d, "pong"}, pong_log, {uri});
+  auto ddsperf_options = [&uri](const std::string& log) {
+    rt_tests::SpawnOptions o;
+    o.output = log;
+    o.extra_env = {uri};
+    return o;
+  };
+  const pid_t pong = rt_tests::spawn(
+      {"ddsperf", "-D", std::to_string(duration + 2), "-i", d, "pong"}, ddsperf_options(pong_log));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const pid_t ping =
-      pong > 0 ? spawn({"ddsperf", "-D", std::to_string(duration), "-i", d, "ping", "100Hz"},
-                       ping_log, {uri})
-               : -1;
-  const int ping_rc = ping > 0 ? wait_exit(ping) : -1;
+      pong > 0
+          ? rt_tests::spawn({"ddsperf", "-D", std::to_string(duration), "-i", d, "ping", "100Hz"},
+                            ddsperf_options(ping_log))
+          : -1;
+  const int ping_rc = ping > 0 ? rt_tests::wait_exit(ping) : -1;
   if (pong > 0) {
     kill(pong, SIGTERM);
-    wait_exit(pong);
+    rt_tests::wait_exit(pong);
   }
   std::string error;
   const auto rtt = ping_rc == 0

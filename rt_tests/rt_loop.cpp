@@ -8,7 +8,6 @@
 // heap allocations (the global allocation functions of this program are
 // replaced, see alloc_counter.hpp).
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
@@ -28,10 +27,9 @@
 #include "lauv/daemon/simulation.hpp"
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/rt_tests/alloc_counter.hpp"
+#include "lauv/rt_tests/child_process.hpp"
 #include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -64,18 +62,9 @@ rt_tests::Stats stats_of(const daemon::LatencyStats& s) {
 pid_t start_load(const std::string& load, int seconds) {
   std::vector<std::string> args{"stress-ng", load == "cpu" ? "--cpu" : "--io", "0",
                                 "--timeout", std::to_string(seconds) + "s",    "--quiet"};
-  std::vector<char*> argv;
-  for (auto& a : args)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, "stress-ng", nullptr, &attr, argv.data(), environ);
-  posix_spawnattr_destroy(&attr);
-  return rc == 0 ? pid : -1;
+  rt_tests::SpawnOptions o;
+  o.own_process_group = true;
+  return rt_tests::spawn(std::move(args), o);
 }
 
 void stop_load(pid_t pid) {

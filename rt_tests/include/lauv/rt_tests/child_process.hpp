@@ -1,0 +1,24 @@
+// The other programs a measurement starts beside itself: the daemon and
+// ddsperf (rt-dds), the stress-ng load (rt-loop). posix_spawn, so nothing is
+// copied of the measuring process's memory.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace lauv::rt_tests {
+
+struct SpawnOptions {
+  std::string output;                  // stdout and stderr to this file; "": inherited
+  std::vector<std::string> extra_env;  // "NAME=value", added to this process's environment
+  bool own_process_group = false;      // so that kill(-pid) ends it and its workers
+};
+
+/// Starts args[0] (looked up in PATH) with `args`; the pid, or -1.
+pid_t spawn(std::vector<std::string> args, const SpawnOptions& options = {});
+/// Waits for `pid`: its exit code, 128 + the signal that ended it, or -1.
+int wait_exit(pid_t pid);
+
+}  // namespace lauv::rt_tests
