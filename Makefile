@@ -42,8 +42,8 @@ test: test-release test-asan test-tsan
 
 # The aarch64 cross build (Debian's cross toolchain and arm64 libraries) with
 # its unit tests run under qemu-user; installs what is missing first
-# (docs/arm64.md). The tests that cannot run under qemu-user are labelled
-# no_qemu in the arm64 test preset's filter.
+# (docs/arm64.md). The tests that start other built programs cannot run under
+# qemu-user without binfmt: the arm64 test preset's filter leaves them out.
 test-arm64:
 	@scripts/install-deps-arm64
 	$(CMAKE) --preset arm64 >/dev/null

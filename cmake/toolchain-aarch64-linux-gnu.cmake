@@ -12,6 +12,9 @@ set(CMAKE_SYSTEM_PROCESSOR aarch64)
 set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
 set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
 set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
+# GCC notes on aarch64 that passing std::pair changed ABI in GCC 10.1: all of
+# lauvsim and Debian 12's libraries are built by GCC 12, so it cannot bite.
+set(CMAKE_CXX_FLAGS_INIT "-Wno-psabi")
 
 get_filename_component(LAUV_ARM64_SYSROOT "${CMAKE_CURRENT_LIST_DIR}/../build/arm64-sysroot" ABSOLUTE)
 if(NOT EXISTS "${LAUV_ARM64_SYSROOT}/.packages")
