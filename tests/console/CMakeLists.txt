@@ -1,7 +1,7 @@
 # lauvsim-console: its view model and text in-process; then the real console
 # with lauvsimd and lauvsim-bridge as processes, in its script form and,
 # driven through tmux, its screen.
-lauv_add_test(console_view_test SOURCES console_view_test.cpp LIBS lauv::console)
+lauv_add_test(console_view_test SOURCES console_view_test.cpp LIBS lauv::console_view)
 
 foreach(t console_lines_test console_tmux_test)
   lauv_add_test(${t} SOURCES ${t}.cpp LIBS lauv::dds)

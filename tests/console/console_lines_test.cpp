@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
-#include <atomic>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -122,12 +121,13 @@ TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
   auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore);
   ASSERT_TRUE(eventually([&] { return cmd.matched() > 0; }, 30s)) << d->err();
 
-  std::atomic<bool> stop{false};
-  std::thread controller([&] {  // 10 Hz, inside the 0.5 s failsafe timeout
+  // A jthread: a failed ASSERT below leaves the test, and the controller
+  // stops and is joined on the way out.
+  std::jthread controller([&](std::stop_token stop) {  // 10 Hz, inside the 0.5 s failsafe timeout
     lauv_msg_ThrusterCommand c{};
     std::strncpy(c.header.vehicle, "lauv_1", sizeof c.header.vehicle - 1);
     c.command = 0.8;
-    while (!stop.load()) {
+    while (!stop.stop_requested()) {
       cmd.write(c);
       std::this_thread::sleep_for(100ms);
     }
@@ -158,7 +158,7 @@ TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
       },
       30s))
       << "rpm " << state.samples().back().rpm << " of " << running_rpm;
-  stop.store(true);
+  controller.request_stop();
   controller.join();
   ASSERT_FALSE(d->poll()) << d->err();
   stop_and_expect_exit_0(*b);
@@ -166,24 +166,32 @@ TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
 }
 
 // Bad use: a clear line and exit 2, with nothing half started.
-TEST_F(ConsoleLines, RefusesBadVehicleNamesAndAScreenWithoutATerminal) {
-  auto bad = start_console({"--lines", "--vehicle", "lauv-1", "--domain", "181"}, "bad-name");
-  auto s = bad->wait();
-  ASSERT_TRUE(s);
-  EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
-  EXPECT_NE(bad->err().find("'lauv-1' is not a vehicle name"), std::string::npos) << bad->err();
-
-  auto no_tty = start_console({"--domain", "181"}, "no-tty");  // stdout is a file here
-  s = no_tty->wait();
-  ASSERT_TRUE(s);
-  EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
-  EXPECT_NE(no_tty->err().find("not a terminal; use --lines"), std::string::npos) << no_tty->err();
-
-  auto both = start_console({"--lines", "--abort", "lauv_1"}, "both");
-  s = both->wait();
-  ASSERT_TRUE(s);
-  EXPECT_TRUE(s->exited && s->code != 0) << s->describe();
-  EXPECT_NE(both->err().find("excludes"), std::string::npos) << both->err();
+TEST_F(ConsoleLines, RefusesBadUseWithExitCode2) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{"--lines", "--vehicle", "lauv-1"}, "'lauv-1' is not a vehicle name"},
+      {{}, "not a terminal; use --lines"},  // stdout is a file here
+      {{"--lines", "--abort", "lauv_1"}, "excludes"},
+      {{"--lines", "--duration", "nan"}, "'nan' is not within [0"},
+      {{"--lines", "--duration", "1e10"}, "is not within"},
+      {{"--lines", "--refresh", "0"}, "is not within [0.05"},
+      {{"--abort", "lauv_1", "--abort-timeout", "inf"}, "is not within"},
+      {{"--abort", "lauv_1", "--reason", std::string(64, 'x')}, "longer than 63 bytes"},
+      {{"--no-such-option"}, "no-such-option"}};
+  int i = 0;
+  for (const Case& c : cases) {
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--domain", "181"});
+    auto p = start_console(args, "bad-" + std::to_string(i++));
+    const auto s = p->wait();
+    ASSERT_TRUE(s);
+    EXPECT_TRUE(s->exited && s->code == 2) << s->describe() << " for " << c.message;
+    EXPECT_NE((p->err() + p->out()).find(c.message), std::string::npos)
+        << "stderr: " << p->err() << "\nstdout: " << p->out();
+  }
 }
 
 }  // namespace

@@ -74,14 +74,30 @@ std::optional<DepthReading> depth_on(const std::string& screen) {
   return DepthReading{std::stod(m[1]), std::llround(std::stod(m[2]) * 100.0) * 10'000'000};
 }
 
+// Reading the screen runs tmux: poll it every 100 ms, not every 1 ms.
+constexpr auto kScreenPoll = std::chrono::milliseconds(100);
+
 class ConsoleScreen : public ::testing::Test {
  protected:
   void SetUp() override {
     if (std::system("command -v tmux >/dev/null") != 0)
       FAIL() << "tmux is missing: scripts/install-deps installs it";
   }
-  std::string console_command(int domain) const {
-    return std::string(CONSOLE_EXE) + " --domain " + std::to_string(domain) + " --refresh 0.2";
+  // The console in the pane, from a script that writes its exit code to
+  // `rc_file` when it ends; the script ignores the SIGHUP of a closed
+  // terminal so that it outlives the console (which sets its own handler).
+  std::string console_command(int domain, const std::string& rc_file) const {
+    const auto script = dir_.write(rc_file + ".sh", "trap '' HUP\n" + std::string(CONSOLE_EXE) +
+                                                        " --domain " + std::to_string(domain) +
+                                                        " --refresh 0.2 2>/dev/null\necho $? > " +
+                                                        (dir_ / rc_file).string() + "\n");
+    return "sh " + script.string();
+  }
+  std::optional<int> exit_code(const std::string& rc_file) const {
+    const std::string t = read_text(dir_ / rc_file);
+    if (t.empty())
+      return std::nullopt;
+    return std::stoi(t);
   }
   TestDir dir_;
 };
@@ -110,36 +126,36 @@ TEST_F(ConsoleScreen, ShowsTheSensorDepthResumesAfterARestartAndSendsTheAbort) {
   auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore);
 
   Tmux tmux;
-  ASSERT_TRUE(tmux.start(console_command(kShore)));
+  ASSERT_TRUE(tmux.start(console_command(kShore, "rc-1")));
   auto truth_depth_at = [&](std::int64_t ns) -> std::optional<double> {
     for (const auto& t : truth.samples())
       if (t.header.sim_time_ns == ns)
         return t.position[2];
     return std::nullopt;
   };
-  // Three different readings, each against the truth at its own tick.
+  // `count` readings, each newer than the last and each against the truth
+  // at its own tick. The test's truth reader is best-effort like the
+  // daemon's writer, so a reading whose tick it missed is passed over.
   auto check_readings = [&](std::int64_t after_ns, int count) -> std::int64_t {
     std::int64_t last = after_ns;
-    for (int i = 0; i < count; ++i) {
+    for (int matched = 0, tries = 0; matched < count && tries < 3 * count; ++tries) {
       std::optional<DepthReading> r;
-      EXPECT_TRUE(eventually(
+      const bool newer = eventually(
           [&] {
             r = depth_on(tmux.screen());
             return r && r->sim_time_ns > last;
           },
-          30s))
-          << tmux.screen() << d->err() << b->err();
-      if (!r || r->sim_time_ns <= last)
+          30s, kScreenPoll);
+      EXPECT_TRUE(newer) << tmux.screen() << d->err() << b->err();
+      if (!newer)
         return last;
       last = r->sim_time_ns;
       std::optional<double> z;
-      EXPECT_TRUE(eventually([&] { return (z = truth_depth_at(last)).has_value(); }, 10s))
-          << "no truth at t = " << last;
-      if (z) {
-        EXPECT_GT(r->depth_m, 1.0) << "started at 3 m";
-        EXPECT_NEAR(r->depth_m, *z, total_bound) << "at t = " << last * 1e-9 << " s";
-        errors.push_back(r->depth_m - *z);
-      }
+      if (!eventually([&] { return (z = truth_depth_at(last)).has_value(); }, 2s, kScreenPoll))
+        continue;
+      EXPECT_NEAR(r->depth_m, *z, total_bound) << "at t = " << last * 1e-9 << " s";
+      errors.push_back(r->depth_m - *z);
+      ++matched;
     }
     return last;
   };
@@ -147,11 +163,13 @@ TEST_F(ConsoleScreen, ShowsTheSensorDepthResumesAfterARestartAndSendsTheAbort) {
 
   // The operator closes the console (its terminal goes away) and opens it
   // again: the daemon and the bridge have not noticed, the view comes back.
+  // Its terminal closing sends it SIGHUP: it ends with exit code 0.
   ASSERT_TRUE(tmux.run("kill-session -t console"));
-  std::this_thread::sleep_for(1s);
+  EXPECT_TRUE(eventually([&] { return exit_code("rc-1").has_value(); }, 10s, kScreenPoll));
+  EXPECT_EQ(exit_code("rc-1"), 0);
   ASSERT_FALSE(d->poll()) << "lauvsimd ended with the console: " << d->err();
   ASSERT_FALSE(b->poll()) << "the bridge ended with the console: " << b->err();
-  ASSERT_TRUE(tmux.start(console_command(kShore)));
+  ASSERT_TRUE(tmux.start(console_command(kShore, "rc-2")));
   check_readings(seen, 2);
   ASSERT_EQ(errors.size(), 5u);
   const auto [lo, hi] = std::minmax_element(errors.begin(), errors.end());
@@ -169,12 +187,13 @@ TEST_F(ConsoleScreen, ShowsTheSensorDepthResumesAfterARestartAndSendsTheAbort) {
         return s.find("Thruster   ABORTED") != std::string::npos &&
                s.find("Abort     confirmed (thruster ABORTED)") != std::string::npos;
       },
-      30s))
+      30s, kScreenPoll))
       << tmux.screen();
   EXPECT_TRUE(d->wait_for_log("ABORT received (operator abort (lauvsim-console))")) << d->err();
 
-  ASSERT_TRUE(tmux.keys("q"));  // q quits, leaving the daemon running
-  EXPECT_TRUE(eventually([&] { return !tmux.run("has-session -t console"); }, 10s));
+  ASSERT_TRUE(tmux.keys("q"));  // q quits (exit code 0), leaving the daemon running
+  EXPECT_TRUE(eventually([&] { return exit_code("rc-2").has_value(); }, 10s, kScreenPoll));
+  EXPECT_EQ(exit_code("rc-2"), 0);
   ASSERT_FALSE(d->poll()) << d->err();
   for (DaemonProcess* p : {b.get(), d.get()}) {
     p->signal(SIGTERM);

@@ -79,11 +79,32 @@ TEST(ViewSet, TelemetryGoesToTheVehicleItNamesOrToAllWhenUnnamed) {
   views.apply_telemetry(unnamed, t0 + 1s);
   EXPECT_DOUBLE_EQ(views.find("lauv_1")->telemetry.msg.cpu_load_pct, 7.0);
   EXPECT_DOUBLE_EQ(views.find("lauv_2")->telemetry.msg.cpu_load_pct, 7.0);
-  EXPECT_EQ(views.size(), 2u);
 
-  auto bad = named<lauv_msg_DaemonTelemetry>("bad-name", 3.0);  // not a vehicle name: unnamed
-  views.apply_telemetry(bad, t0 + 2s);
+  // A name the console does not follow (never discovered, refused, or not a
+  // vehicle name at all) adds no vehicle and changes none: it is counted.
+  for (const char* other : {"lauv_9", "bad-name"}) {
+    auto stray = named<lauv_msg_DaemonTelemetry>(other, 3.0);
+    stray.cpu_load_pct = 99.0;
+    views.apply_telemetry(stray, t0 + 2s);
+  }
   EXPECT_EQ(views.size(), 2u);
+  EXPECT_EQ(views.telemetry_unmatched(), 2u);
+  EXPECT_DOUBLE_EQ(views.find("lauv_1")->telemetry.msg.cpu_load_pct, 7.0);
+}
+
+TEST(VehicleView, RefusesMoreBeaconIdsThanAnLblNetworkHas) {
+  VehicleView v;
+  for (std::uint32_t id = 0; id < 40; ++id) {
+    auto m = named<lauv_msg_LblRange>("lauv_1", 1.0);
+    m.beacon_id = 1000 + id;
+    v.apply(m, t0);
+  }
+  EXPECT_EQ(v.lbl.size(), VehicleView::kMaxBeacons);
+  EXPECT_EQ(v.beacons_refused, 40u - VehicleView::kMaxBeacons);
+  auto known = named<lauv_msg_LblRange>("lauv_1", 2.0);
+  known.beacon_id = 1000;  // a beacon already shown still updates
+  v.apply(known, t0 + 1s);
+  EXPECT_EQ(v.lbl[1000].count, 2u);
 }
 
 TEST(VehicleName, LettersDigitsAndUnderscoreUpTo31) {

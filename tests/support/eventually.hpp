@@ -9,13 +9,16 @@
 
 namespace lauv::test_support {
 
+/// `poll`: the pause between checks; longer for a condition that is costly
+/// to check (one that runs a program, say).
 inline bool eventually(const std::function<bool()>& done,
-                       std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
+                       std::chrono::milliseconds timeout = std::chrono::seconds(60),
+                       std::chrono::milliseconds poll = std::chrono::milliseconds(1)) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (!done()) {
     if (std::chrono::steady_clock::now() >= deadline)
       return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(poll);
   }
   return true;
 }

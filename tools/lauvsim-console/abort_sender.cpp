@@ -58,6 +58,13 @@ AbortStatus AbortSender::status(const std::string& vehicle) const {
   return it == pending_.end() ? AbortStatus{} : it->second.status;
 }
 
+std::size_t AbortSender::pending() const noexcept {
+  std::size_t n = 0;
+  for (const auto& [vehicle, p] : pending_)
+    n += p.status.state == AbortState::kSent ? 1 : 0;
+  return n;
+}
+
 const char* abort_state_name(AbortState s) noexcept {
   switch (s) {
     case AbortState::kNone:

@@ -4,8 +4,10 @@
 // the autopilot ends its mission (docs/topics.md). Latched, so an abort sent
 // while the link is down reaches the vehicle when the bridge matches again.
 // It is confirmed when the vehicle's thruster reports ABORTED after it was
-// sent; then the writer is deleted, so the abort does not linger for a
-// daemon started later.
+// sent; then the console's writer is deleted, so a bridge started later does
+// not get it from the console again. (A bridge that forwarded it keeps it in
+// its own latched writer until it restarts: docs/shore.md.) Until then the
+// abort lives only as long as the console: quitting drops it.
 #pragma once
 
 #include <map>
@@ -37,6 +39,8 @@ class AbortSender {
   /// the matched counts.
   void update(const ViewSet& views);
   AbortStatus status(const std::string& vehicle) const;
+  /// Aborts sent and not yet confirmed (quitting would drop them).
+  std::size_t pending() const noexcept;
 
  private:
   struct Pending {

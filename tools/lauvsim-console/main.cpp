@@ -9,10 +9,16 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "abort_sender.hpp"
 #include "shore_subscriber.hpp"
@@ -45,6 +51,28 @@ struct Options {
   double abort_timeout_s = 30;
   StalePolicy stale;
 };
+
+// A number of seconds (or a factor) that is finite and within [lo, hi]:
+// CLI11's ranges let NaN through, and a huge value would overflow the clock.
+CLI::Validator finite_within(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double x = 0;
+        try {
+          std::size_t used = 0;
+          x = std::stod(text, &used);
+          if (used != text.size())
+            return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        if (!std::isfinite(x) || x < lo || x > hi)
+          return "'" + text + "' is not within [" + CLI::detail::to_string(lo) + ", " +
+                 CLI::detail::to_string(hi) + "]";
+        return {};
+      },
+      "FINITE in [" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]");
+}
 
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
@@ -119,6 +147,7 @@ int run_screen(const Options& o, ShoreSubscriber& sub, ViewSet& views,
                const std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt>& log) {
   AbortSender aborts(sub.participant());
   TerminalScreen screen;
+  bool quit_asked = false;  // q once with an abort pending: warned
   const std::string heading =
       "lauvsim-console   DDS domain " + std::to_string(o.domain) + "   " +
       (o.profile.empty() ? std::string("built-in loopback profile") : o.profile);
@@ -132,16 +161,27 @@ int run_screen(const Options& o, ShoreSubscriber& sub, ViewSet& views,
       screen.draw(views, aborts, heading, log->last_formatted(4), now, o.stale);
       next_draw = now + seconds(o.refresh_s);
     }
-    switch (screen.handle_key(static_cast<int>(kPoll.count()), views)) {
-      case KeyAction::kQuit:
-        return 0;
-      case KeyAction::kAbortConfirmed:
-        aborts.send(screen.selected(), o.reason, Clock::now());
-        next_draw = Clock::now();
-        break;
-      case KeyAction::kNone:
-        break;
+    const KeyAction key = screen.handle_key(static_cast<int>(kPoll.count()), views);
+    if (key != KeyAction::kNone)
+      next_draw = Clock::now();  // show what the key did at once
+    if (key == KeyAction::kTerminalGone) {
+      spdlog::warn("console: the terminal hung up; stopping");
+      return 0;
     }
+    if (key == KeyAction::kQuit) {
+      if (aborts.pending() == 0 || quit_asked)
+        return 0;
+      quit_asked = true;
+      screen.set_notice(
+          "An abort is not confirmed yet: quitting drops it. q again to quit anyway.");
+      continue;
+    }
+    if (key != KeyAction::kNone && quit_asked) {
+      quit_asked = false;
+      screen.set_notice("");
+    }
+    if (key == KeyAction::kAbortConfirmed)
+      aborts.send(screen.selected(), o.reason, Clock::now());
     if (time_is_up(o, start, now))
       break;
   }
@@ -163,20 +203,30 @@ int main(int argc, char** argv) {
   app.add_option("--abort", o.abort_vehicle,
                  "send an abort to this vehicle, wait for it to report ABORTED, exit")
       ->excludes(lines);
-  app.add_option("--reason", o.reason, "the abort's reason (for the vehicle's log)");
+  app.add_option("--reason", o.reason, "the abort's reason (for the vehicle's log, <= 63 bytes)")
+      ->check(CLI::Validator(
+          [](std::string& r) {
+            return r.size() <= 63 ? std::string() : "the reason is longer than 63 bytes";
+          },
+          "TEXT of <= 63 bytes"));
   app.add_option("--abort-timeout", o.abort_timeout_s, "seconds to wait for the confirmation")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_within(0.1, 86400));
   app.add_option("--refresh", o.refresh_s, "seconds between redraws, or between a vehicle's lines")
-      ->check(CLI::Range(0.05, 60.0));
+      ->check(finite_within(0.05, 60));
   app.add_option("--duration", o.duration_s,
                  "stop after this many seconds (0: until q or a signal)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_within(0, 1e6));
   app.add_option("--stale-factor", o.stale.factor,
                  "stale after this many of the stream's own intervals")
-      ->check(CLI::Range(1.0, 100.0));
+      ->check(finite_within(1, 100));
   app.add_option("--stale-min", o.stale.min_s, "but never sooner than this, s")
-      ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(finite_within(0.01, 3600));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0; any bad use is one message and exit 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   // The screen owns the terminal: its log goes into the screen's last lines;
   // otherwise to stderr (stdout carries the lines).
@@ -223,7 +273,14 @@ int main(int argc, char** argv) {
       sub.watch(o.abort_vehicle, views);
       return run_abort(o, sub, views);
     }
-    return o.lines ? run_lines(o, sub, views) : run_screen(o, sub, views, ring);
+    if (o.lines)
+      return run_lines(o, sub, views);
+    const int rc = run_screen(o, sub, views, ring);
+    // The screen is gone: what was logged on it (vehicles found, aborts sent
+    // and confirmed, errors) stays on the terminal.
+    for (const std::string& line : ring->last_formatted())
+      std::fprintf(stderr, "%s", line.c_str());
+    return rc;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-console: %s\n", e.what());
     return 2;

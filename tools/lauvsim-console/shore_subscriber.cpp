@@ -29,7 +29,7 @@ struct ShoreSubscriber::VehicleReaders {
 
 namespace {
 
-// Takes everything `r` holds into `v`; returns the count.
+// Takes everything `r` holds, each sample to `apply`; returns the count.
 template <class T, class Apply>
 std::size_t drain(dds::Reader<T>& r, Apply apply) {
   T buf[16];
@@ -72,9 +72,9 @@ bool ShoreSubscriber::watch(const std::string& vehicle, ViewSet& views) {
   if (!valid_vehicle_name(vehicle))
     return false;
   if (readers_.size() >= kMaxVehicles) {
-    if (refused_++ == 0)
-      spdlog::warn("console: following {} vehicles already; '{}' and later ones are not shown",
-                   kMaxVehicles, vehicle);
+    if (refused_.insert(vehicle).second)
+      spdlog::warn("console: following {} vehicles already; '{}' is not shown ({} refused)",
+                   kMaxVehicles, vehicle, refused_.size());
     return false;
   }
   readers_.emplace(vehicle, std::make_unique<VehicleReaders>(participant_, vehicle));

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "lauv/dds/endpoint.hpp"
@@ -40,7 +41,7 @@ class ShoreSubscriber {
 
   const dds::Participant& participant() const noexcept { return participant_; }
   /// Vehicles not followed because kMaxVehicles were already.
-  std::size_t vehicles_refused() const noexcept { return refused_; }
+  std::size_t vehicles_refused() const noexcept { return refused_.size(); }
 
  private:
   struct VehicleReaders;
@@ -50,7 +51,7 @@ class ShoreSubscriber {
   dds::Entity publications_;  // DCPSPublication: what is published, by whom
   dds::Reader<lauv_msg_DaemonTelemetry> telemetry_;
   std::map<std::string, std::unique_ptr<VehicleReaders>> readers_;
-  std::size_t refused_ = 0;
+  std::set<std::string> refused_;
 };
 
 }  // namespace lauv::console

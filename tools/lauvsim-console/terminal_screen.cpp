@@ -1,15 +1,25 @@
 #include "terminal_screen.hpp"
 
 #include <curses.h>
+#include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace lauv::console {
 
 TerminalScreen::TerminalScreen() {
-  if (initscr() == nullptr)
-    throw std::runtime_error("cannot initialise the terminal (is TERM set?)");
+  // newterm, not initscr: initscr exits the process itself when the
+  // terminal is unusable; newterm reports it.
+  screen_ = newterm(nullptr, stdout, stdin);
+  if (screen_ == nullptr) {
+    const char* term = std::getenv("TERM");
+    throw std::runtime_error(std::string("cannot use the terminal (TERM=") +
+                             (term != nullptr ? term : "unset") + ")");
+  }
+  set_term(screen_);
   cbreak();
   noecho();
   keypad(stdscr, TRUE);
@@ -18,6 +28,7 @@ TerminalScreen::TerminalScreen() {
 
 TerminalScreen::~TerminalScreen() {
   endwin();
+  delscreen(screen_);
 }
 
 void TerminalScreen::move_selection(const ViewSet& views, int step) {
@@ -37,11 +48,18 @@ KeyAction TerminalScreen::handle_key(int timeout_ms, const ViewSet& views) {
     move_selection(views, 0);
   timeout(timeout_ms);
   const int c = getch();
-  if (c == ERR)
+  if (c == ERR) {
+    // getch() says ERR both for "no key" and for a hung-up terminal.
+    pollfd in{STDIN_FILENO, POLLIN, 0};
+    if (poll(&in, 1, 0) > 0 && (in.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0)
+      return KeyAction::kTerminalGone;
     return KeyAction::kNone;
+  }
+  if (c == KEY_RESIZE)
+    return KeyAction::kHandled;  // a resized window is not an answer to the prompt
   if (confirming_abort_) {
     confirming_abort_ = false;
-    return c == 'y' || c == 'Y' ? KeyAction::kAbortConfirmed : KeyAction::kNone;
+    return c == 'y' || c == 'Y' ? KeyAction::kAbortConfirmed : KeyAction::kHandled;
   }
   switch (c) {
     case 'q':
@@ -62,7 +80,7 @@ KeyAction TerminalScreen::handle_key(int timeout_ms, const ViewSet& views) {
     default:
       break;
   }
-  return KeyAction::kNone;
+  return KeyAction::kHandled;
 }
 
 void TerminalScreen::draw(const ViewSet& views, const AbortSender& aborts,
@@ -107,9 +125,16 @@ void TerminalScreen::draw(const ViewSet& views, const AbortSender& aborts,
             "any other key: cancel",
         A_BOLD | A_REVERSE);
   }
+  if (!notice_.empty()) {
+    ++row;
+    put(notice_, A_BOLD | A_REVERSE);
+  }
   row = std::max(row + 1, rows - static_cast<int>(log_lines.size()));
-  for (const std::string& l : log_lines)
+  for (std::string l : log_lines) {
+    if (!l.empty() && l.back() == '\n')
+      l.pop_back();
     put(l, A_DIM);
+  }
   refresh();
 }
 

@@ -31,6 +31,10 @@ void VehicleView::apply(const lauv_msg_Dvl& m, Clock::time_point now) {
   note(dvl, m, now);
 }
 void VehicleView::apply(const lauv_msg_LblRange& m, Clock::time_point now) {
+  if (lbl.count(m.beacon_id) == 0 && lbl.size() >= kMaxBeacons) {
+    ++beacons_refused;
+    return;
+  }
   lbl[m.beacon_id].update(m, now);
   note(lbl_any, m, now);
 }
@@ -114,8 +118,12 @@ bool valid_vehicle_name(std::string_view name) noexcept {
 void ViewSet::apply_telemetry(const lauv_msg_DaemonTelemetry& m, Clock::time_point now) {
   const std::string_view named(m.header.vehicle,
                                strnlen(m.header.vehicle, sizeof m.header.vehicle));
-  if (valid_vehicle_name(named)) {
-    vehicle(std::string(named)).apply(m, now);
+  if (!named.empty()) {
+    const auto it = vehicles_.find(std::string(named));
+    if (it == vehicles_.end())
+      ++telemetry_unmatched_;
+    else
+      it->second.apply(m, now);
     return;
   }
   for (auto& [name, v] : vehicles_)

@@ -2,7 +2,7 @@
 // it shows, when that sample arrived here, and how often the stream has been
 // arriving, so that a stream which stops (a lost radio link, a stopped
 // bridge, a failed sensor) is marked stale by its own rhythm. Pure data: no
-// DDS, no terminal (tested on its own).
+// DDS entities, no terminal (tested on its own).
 #pragma once
 
 #include <chrono>
@@ -11,7 +11,9 @@
 #include <string>
 #include <string_view>
 
-#include "lauv/dds/message_types.hpp"
+#include "lauv/msg/actuators.h"
+#include "lauv/msg/sensors.h"
+#include "lauv/msg/simulation.h"
 
 namespace lauv::console {
 
@@ -59,6 +61,10 @@ bool is_stale(const Latest<T>& l, Clock::time_point now, const StalePolicy& p) n
 }
 
 struct VehicleView {
+  /// Beacon ids come from the wire: more distinct ones than any LBL network
+  /// has are refused (counted), so bad samples cannot grow the view.
+  static constexpr std::size_t kMaxBeacons = 16;
+
   std::string name;
   Latest<lauv_msg_GroundTruth> truth;
   Latest<lauv_msg_DepthSensor> depth;
@@ -70,6 +76,7 @@ struct VehicleView {
   Latest<lauv_msg_FinState> fins;
   Latest<lauv_msg_DaemonTelemetry> telemetry;  // of the daemon that simulates it
   std::uint64_t updates = 0;                   // samples applied, all streams
+  std::uint64_t beacons_refused = 0;           // LBL samples of a 17th beacon id
 
   // Samples read from this vehicle's topics ("<name>/<device>").
   void apply(const lauv_msg_GroundTruth& m, Clock::time_point now);
@@ -114,12 +121,16 @@ class ViewSet {
   std::size_t size() const noexcept { return vehicles_.size(); }
 
   /// Daemon telemetry goes to the vehicle its header names (a bridge fills
-  /// it in); with an empty name (read on a daemon's own domain, not through
-  /// a bridge) it describes the daemon of every vehicle seen.
+  /// it in), if that vehicle is followed; with an empty name (read on a
+  /// daemon's own domain, not through a bridge) it describes the daemon of
+  /// every vehicle followed. Telemetry naming a vehicle that is not followed
+  /// is counted, never added as a vehicle.
   void apply_telemetry(const lauv_msg_DaemonTelemetry& m, Clock::time_point now);
+  std::uint64_t telemetry_unmatched() const noexcept { return telemetry_unmatched_; }
 
  private:
   std::map<std::string, VehicleView> vehicles_;
+  std::uint64_t telemetry_unmatched_ = 0;
 };
 
 }  // namespace lauv::console

@@ -141,6 +141,7 @@ std::string update_line(const VehicleView& v, Clock::time_point now, const Stale
   const auto& m = v.telemetry.msg;
   const bool te = v.telemetry.has();
   const double sim = v.sim_time_s();
+  const std::string stale = v.stale_streams(now, p);
   return fmt::format(
       "vehicle={} t={} n={} e={} d={} depth={} depth_t={} roll={} pitch={} heading={} speed={} "
       "thruster={} rpm={} fins={} gps={} sats={} dvl={} lbl={} wake_p99_us={} exec_p99_us={} "
@@ -156,7 +157,7 @@ std::string update_line(const VehicleView& v, Clock::time_point now, const Stale
       v.dvl.has() ? (v.dvl.msg.bottom_lock ? "lock" : "nolock") : "-", lbl.empty() ? "-" : lbl,
       num(te, m.wakeup_p99, 0), num(te, m.exec_p99, 0), num(te, m.cpu_load_pct, 2),
       te ? std::to_string(m.deadline_misses) : "-", te ? (m.degraded ? "yes" : "no") : "-",
-      v.stale_streams(now, p).empty() ? "none" : v.stale_streams(now, p));
+      stale.empty() ? "none" : stale);
 }
 
 }  // namespace lauv::console
