@@ -14,8 +14,8 @@ shore_side:              # the radio link's domain
 # radio modem shares its air time). 1000 B/s for a 19.2 kbit/s modem (2400
 # B/s raw): the rest is left to the UDP/IP and RTPS headers (about 80 B per
 # sample), the acknowledgements of the latched writers and discovery
-# (docs/shore.md). The topics below need 834 B/s: truth 204 + depth 60 + gps
-# 100 + dvl 84 + thruster/state 84 + fins/state 132 + telemetry 136 B per
+# (docs/shore.md). The topics below need 842 B/s: truth 204 + depth 60 + gps
+# 100 + dvl 84 + thruster/state 84 + fins/state 132 + telemetry 144 B per
 # sample at 1 Hz, and lbl 68 B at 0.5 Hz.
 budget_bytes_per_s: 1000
 report_period_s: 10      # how often the bytes/s line is logged

@@ -1,6 +1,7 @@
 #include "lauv/dds/topics.hpp"
 
 #include <array>
+#include <cstddef>
 
 #include "lauv/dds/message_types.hpp"
 
@@ -9,6 +10,19 @@ namespace {
 
 using D = Direction;
 using K = StreamKind;
+
+// Every catalogue type starts with its Header (topics.hpp): code that handles
+// samples without knowing their type reads it at offset 0.
+template <class... T>
+constexpr bool header_first() {
+  return ((offsetof(T, header) == 0) && ...);
+}
+static_assert(
+    header_first<lauv_msg_Abort, lauv_msg_Altimeter, lauv_msg_DaemonTelemetry, lauv_msg_DepthSensor,
+                 lauv_msg_Dvl, lauv_msg_FinCommand, lauv_msg_FinState, lauv_msg_Gps,
+                 lauv_msg_GroundTruth, lauv_msg_Imu, lauv_msg_LblRange, lauv_msg_LockstepAck,
+                 lauv_msg_SimClock, lauv_msg_ThrusterCommand, lauv_msg_ThrusterState>(),
+    "a catalogue type does not start with its lauv::msg::Header");
 
 std::array<TopicSpec, 15> make_catalogue() {
   std::array<TopicSpec, 15> c{{

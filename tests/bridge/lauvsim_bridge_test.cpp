@@ -50,6 +50,8 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
   dds::Participant shore(test_domain(kShore));
   dds::Participant vehicle(test_domain(kVehicle));
   Collector<lauv_msg_GroundTruth> truth(shore, "lauv_1/truth");
+  Collector<lauv_msg_DepthSensor> depth(shore, "lauv_1/depth");
+  Collector<lauv_msg_LblRange> lbl(shore, "lauv_1/lbl");
   Collector<lauv_msg_Gps> gps(shore, "lauv_1/gps");
   Collector<lauv_msg_Dvl> dvl(shore, "lauv_1/dvl");
   Collector<lauv_msg_ThrusterState> thruster(shore, "lauv_1/thruster/state");
@@ -65,8 +67,8 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
   auto b = start_bridge(text, kVehicle, kShore, {"--json-summary", summary.string()});
   ASSERT_TRUE(eventually(
       [&] {
-        return truth.size() > 0 && gps.size() > 0 && dvl.size() > 0 && thruster.size() > 0 &&
-               fins.size() > 0 && telemetry.size() > 0;
+        return truth.size() > 0 && depth.size() > 0 && lbl.size() > 0 && gps.size() > 0 &&
+               dvl.size() > 0 && thruster.size() > 0 && fins.size() > 0 && telemetry.size() > 0;
       },
       30s))
       << d->err() << "\n"
@@ -79,6 +81,8 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
     std::size_t at_start = 0;
   };
   std::vector<Count> counts{{"truth", [&] { return truth.size(); }, 2.0},
+                            {"depth", [&] { return depth.size(); }, 1.0},
+                            {"lbl", [&] { return lbl.size(); }, 0.5},
                             {"gps", [&] { return gps.size(); }, 1.0},
                             {"dvl", [&] { return dvl.size(); }, 1.0},
                             {"thruster/state", [&] { return thruster.size(); }, 1.0},

@@ -42,10 +42,13 @@ dds::Entity topic(const dds::Participant& p, const Route& r) {
 // the sample's first member is one. A daemon-wide sample (telemetry, clock)
 // has an empty vehicle; on the shore, where several vehicles' bridges meet,
 // the bridge names the vehicle it came from.
-void stamp_vehicle(void* sample, const std::string& vehicle) noexcept {
+// True if it filled the name in.
+bool stamp_vehicle(void* sample, const std::string& vehicle) noexcept {
   auto* header = static_cast<lauv_msg_Header*>(sample);
-  if (header->vehicle[0] == '\0')
-    std::strncpy(header->vehicle, vehicle.c_str(), sizeof header->vehicle - 1);
+  if (header->vehicle[0] != '\0')
+    return false;
+  std::strncpy(header->vehicle, vehicle.c_str(), sizeof header->vehicle - 1);
+  return true;
 }
 
 }  // namespace
@@ -101,9 +104,14 @@ void Bridge::poll(Clock::time_point now) noexcept {
       if (info.valid_data) {
         dds_sample_free(l.latest, l.spec->descriptor, DDS_FREE_CONTENTS);
         if (ddsi_serdata_to_sample(sd, l.latest, nullptr, nullptr)) {
-          if (l.stamp_vehicle)
-            stamp_vehicle(l.latest, config_.vehicle);
           l.latest_bytes = ddsi_serdata_size(sd);
+          if (l.stamp_vehicle && stamp_vehicle(l.latest, config_.vehicle)) {
+            // The name lengthens the sample: count what will be sent.
+            if (ddsi_serdata* sent = ddsi_serdata_from_sample(sd->type, SDK_DATA, l.latest)) {
+              l.latest_bytes = ddsi_serdata_size(sent);
+              ddsi_serdata_unref(sent);
+            }
+          }
           l.fresh = true;
           ++s.received;
         }

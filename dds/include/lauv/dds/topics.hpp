@@ -1,7 +1,10 @@
 // The topic catalogue: every topic lauvsim publishes or subscribes, its name,
 // type and kind of QoS, in one table (docs/topics.md is its prose). Device
 // topics are per vehicle, "<vehicle>/<device>", as the real drivers of each
-// vehicle publish them; daemon-wide topics live under "lauvsim/".
+// vehicle publish them; daemon-wide topics live under "lauvsim/". Every
+// type in it starts with a lauv::msg::Header (checked when this compiles),
+// so code that forwards samples without knowing their type (lauvsim-bridge)
+// may read the header at offset 0.
 #pragma once
 
 #include <dds/dds.h>
