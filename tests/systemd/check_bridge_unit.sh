@@ -13,6 +13,7 @@ max_exposure=1.5
 for t in systemd-analyze strace; do
   command -v $t >/dev/null || { echo "SKIP: $t not found (scripts/install-deps)"; exit 77; }
 done
+strace -f -o /dev/null true 2>/dev/null || { echo "SKIP: strace cannot trace here (ptrace refused)"; exit 77; }
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 source "$(dirname "$0")/unit_checks.sh"
@@ -42,8 +43,21 @@ allowed_syscalls "$unit" "$tmp/allowed"
 strace -f -qq -o "$tmp/strace" "$binary" --config "$source/config/bridge/shore-link.yaml" \
   --vehicle-domain 203 --shore-domain 204 --report-period 1 >"$tmp/bridge.log" 2>&1 &
 tracer=$!
-sleep 3
-pkill -TERM -P "$tracer" || true
+# In service: it has sent at least one report period (both domains up,
+# samples forwarded if any), then a second for good measure.
+for _ in $(seq 300); do
+  grep -q 'B/s payload' "$tmp/bridge.log" 2>/dev/null && break
+  sleep 0.1
+done
+grep -q 'B/s payload' "$tmp/bridge.log" || bad "the bridge logged no report within 30 s"
+sleep 1
+bridge=$(pgrep -P "$tracer" || true)
+if [[ -n $bridge ]]; then
+  kill -TERM "$bridge"
+else
+  bad "no bridge process under strace"
+  kill -TERM "$tracer" 2>/dev/null || true
+fi
 set +e
 wait "$tracer"
 rc=$?

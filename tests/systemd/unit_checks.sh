@@ -35,26 +35,32 @@ security_at_most() {
   fi
 }
 
+# expand_filter GROUP_OR_CALL: the calls it stands for, groups expanded
+# recursively as systemd-analyze syscall-filter lists them.
+expand_filter() {
+  local x
+  if [[ $1 == @* ]]; then
+    systemd-analyze syscall-filter --no-pager "$1" | sed -n 's/^    \([^# ].*\)$/\1/p' |
+      while read -r x; do expand_filter "$x"; done
+  else
+    echo "$1"
+  fi
+}
+
 # allowed_syscalls UNIT_FILE OUT: the calls the unit's filter allows, one per
-# line (allow lists and ~deny lists in order, groups expanded recursively as
-# systemd-analyze syscall-filter lists them).
+# line (allow lists and ~deny lists in order).
 allowed_syscalls() {
   local unit=$1 out=$2 line g
-  expand() {
-    if [[ $1 == @* ]]; then
-      systemd-analyze syscall-filter --no-pager "$1" | sed -n 's/^    \([^# ].*\)$/\1/p' |
-        while read -r x; do expand "$x"; done
-    else
-      echo "$1"
-    fi
-  }
   : >"$out"
   while read -r line; do
+    : >"$out.part"
+    for g in ${line#\~}; do
+      expand_filter "$g" >>"$out.part" || bad "cannot expand '$g' with systemd-analyze syscall-filter"
+    done
     if [[ $line == '~'* ]]; then
-      for g in ${line#\~}; do expand "$g"; done | sort -u >"$out.deny"
-      comm -23 <(sort -u "$out") "$out.deny" >"$out.new"
+      comm -23 <(sort -u "$out") <(sort -u "$out.part") >"$out.new"
     else
-      for g in $line; do expand "$g"; done | cat - "$out" | sort -u >"$out.new"
+      sort -u "$out" "$out.part" >"$out.new"
     fi
     mv "$out.new" "$out"
   done < <(sed -n 's/^SystemCallFilter=//p' "$unit")
