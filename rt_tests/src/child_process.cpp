@@ -4,6 +4,9 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cerrno>
+#include <cstring>
+
 extern char** environ;
 
 namespace lauv::rt_tests {
@@ -15,9 +18,19 @@ pid_t spawn(std::vector<std::string> args, const SpawnOptions& o) {
   for (auto& a : args)
     argv.push_back(a.data());
   argv.push_back(nullptr);
+  // An extra "NAME=value" replaces an inherited NAME (getenv takes the first).
+  auto overridden = [&o](const char* entry) {
+    for (const std::string& x : o.extra_env) {
+      const std::size_t eq = x.find('=');
+      if (eq != std::string::npos && std::strncmp(entry, x.c_str(), eq + 1) == 0)
+        return true;
+    }
+    return false;
+  };
   std::vector<std::string> env_store;
   for (char** e = environ; *e; ++e)
-    env_store.emplace_back(*e);
+    if (!overridden(*e))
+      env_store.emplace_back(*e);
   env_store.insert(env_store.end(), o.extra_env.begin(), o.extra_env.end());
   std::vector<char*> envp;
   for (auto& e : env_store)
@@ -45,7 +58,10 @@ pid_t spawn(std::vector<std::string> args, const SpawnOptions& o) {
 
 int wait_exit(pid_t pid) {
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0)
+  pid_t r;
+  while ((r = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+  }
+  if (r < 0)
     return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
