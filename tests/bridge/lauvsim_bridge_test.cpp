@@ -22,20 +22,8 @@ using namespace std::chrono_literals;
 
 class Bridge : public ::testing::Test {
  protected:
-  static std::string bridge_text() { return shore_bridge_text(); }
   std::unique_ptr<DaemonProcess> start_daemon(int domain) {
     return start_shore_daemon(dir_, shore_daemon_text(domain));
-  }
-  std::unique_ptr<DaemonProcess> start_bridge(const std::string& text, int vehicle_domain,
-                                              int shore_domain, std::vector<std::string> extra,
-                                              const std::string& name = "bridge") {
-    return test_support::start_bridge(dir_, text, vehicle_domain, shore_domain, extra, name);
-  }
-  static void stop_and_expect_exit_0(DaemonProcess& p) {
-    p.signal(SIGTERM);
-    const auto s = p.wait();
-    ASSERT_TRUE(s) << "did not stop";
-    EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << p.err();
   }
   TestDir dir_;
 };
@@ -62,9 +50,9 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
 
   auto d = start_daemon(kVehicle);
   const std::string text =
-      replace_once(bridge_text(), "{topic: truth, rate_hz: 1}", "{topic: truth, rate_hz: 2}");
+      replace_once(shore_bridge_text(), "{topic: truth, rate_hz: 1}", "{topic: truth, rate_hz: 2}");
   const auto summary = dir_.path() / "summary.json";
-  auto b = start_bridge(text, kVehicle, kShore, {"--json-summary", summary.string()});
+  auto b = start_bridge(dir_, text, kVehicle, kShore, {"--json-summary", summary.string()});
   ASSERT_TRUE(eventually(
       [&] {
         return truth.size() > 0 && depth.size() > 0 && lbl.size() > 0 && gps.size() > 0 &&
@@ -146,7 +134,7 @@ TEST_F(Bridge, ForwardsEachTopicAtItsRateAndTheAbortBack) {
 TEST_F(Bridge, KilledBridgeRestartsAndTheShoreViewResumes) {
   constexpr int kVehicle = 162, kShore = 163;
   auto d = start_daemon(kVehicle);
-  auto b = start_bridge(bridge_text(), kVehicle, kShore, {}, "bridge-1");
+  auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore, {}, "bridge-1");
   {
     dds::Participant first_shore(test_domain(kShore));
     Collector<lauv_msg_GroundTruth> first(first_shore, "lauv_1/truth");
@@ -157,14 +145,11 @@ TEST_F(Bridge, KilledBridgeRestartsAndTheShoreViewResumes) {
   Collector<lauv_msg_GroundTruth> truth(shore, "lauv_1/truth");
   ASSERT_TRUE(eventually([&] { return truth.size() >= 2; }, 30s)) << b->err();
   ASSERT_FALSE(b->poll()) << b->err();
-  b->signal(SIGKILL);
-  const auto s = b->wait();
-  ASSERT_TRUE(s);
-  EXPECT_EQ(s->signal, SIGKILL);
+  kill_and_reap(*b);
   std::this_thread::sleep_for(1500ms);
   ASSERT_FALSE(d->poll()) << "lauvsimd ended with the bridge: " << d->err();
   const std::size_t before = truth.size();
-  auto b2 = start_bridge(bridge_text(), kVehicle, kShore, {}, "bridge-2");
+  auto b2 = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore, {}, "bridge-2");
   ASSERT_TRUE(eventually([&] { return truth.size() >= before + 2; }, 30s)) << b2->err();
   ASSERT_FALSE(d->poll()) << d->err();
   stop_and_expect_exit_0(*b2);
@@ -175,8 +160,8 @@ TEST_F(Bridge, KilledBridgeRestartsAndTheShoreViewResumes) {
 TEST_F(Bridge, WarnsWhenTheBudgetIsExceeded) {
   constexpr int kVehicle = 164, kShore = 165;
   auto d = start_daemon(kVehicle);
-  auto b =
-      start_bridge(bridge_text(), kVehicle, kShore, {"--budget", "10", "--report-period", "1"});
+  auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore,
+                        {"--budget", "10", "--report-period", "1"});
   EXPECT_TRUE(b->wait_for_log("budget exceeded", 30s)) << b->err();
   EXPECT_NE(b->err().find("budget 10 B/s"), std::string::npos) << b->err();
   stop_and_expect_exit_0(*b);
@@ -195,7 +180,7 @@ TEST_F(Bridge, RejectsTopicsThatAreNotInTheCatalogueOrGoTheOtherWay) {
       {"{topic: abort, rate_hz: 5}", "{topic: imu, rate_hz: 5}", "goes the other way"}};
   int i = 0;
   for (const Case& c : cases) {
-    auto b = start_bridge(replace_once(bridge_text(), c.from, c.to), 166, 167, {},
+    auto b = start_bridge(dir_, replace_once(shore_bridge_text(), c.from, c.to), 166, 167, {},
                           "bad-" + std::to_string(i++));
     const auto s = b->wait();
     ASSERT_TRUE(s);

@@ -52,18 +52,6 @@ class ConsoleLines : public ::testing::Test {
     o.args = std::move(args);
     return std::make_unique<DaemonProcess>(dir_.path(), o);
   }
-  static void stop_and_expect_exit_0(DaemonProcess& p) {
-    p.signal(SIGTERM);
-    const auto s = p.wait();
-    ASSERT_TRUE(s) << "did not stop";
-    EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << p.err();
-  }
-  static void kill(DaemonProcess& p) {
-    p.signal(SIGKILL);
-    const auto s = p.wait();
-    ASSERT_TRUE(s);
-    EXPECT_EQ(s->signal, SIGKILL);
-  }
   TestDir dir_;
 };
 
@@ -85,7 +73,7 @@ TEST_F(ConsoleLines, ViewResumesAfterTheConsoleOrTheBridgeIsKilled) {
   auto c1 = start_console(args, "console-1");
   ASSERT_TRUE(eventually([&] { return fresh_after(*c1, 0.0); }, 30s)) << c1->out() << c1->err();
   const double t1 = sim_time(last_line(c1->out()));
-  kill(*c1);
+  kill_and_reap(*c1);
   std::this_thread::sleep_for(1s);
   ASSERT_FALSE(d->poll()) << "lauvsimd ended with the console: " << d->err();
   ASSERT_FALSE(b->poll()) << "the bridge ended with the console: " << b->err();
@@ -93,7 +81,7 @@ TEST_F(ConsoleLines, ViewResumesAfterTheConsoleOrTheBridgeIsKilled) {
   auto c2 = start_console(args, "console-2");
   ASSERT_TRUE(eventually([&] { return fresh_after(*c2, t1); }, 30s)) << c2->out() << c2->err();
 
-  kill(*b);
+  kill_and_reap(*b);
   ASSERT_TRUE(eventually(
       [&] { return last_line(c2->out())["stale"].find("truth") != std::string::npos; }, 30s))
       << c2->out();

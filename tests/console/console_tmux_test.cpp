@@ -195,12 +195,8 @@ TEST_F(ConsoleScreen, ShowsTheSensorDepthResumesAfterARestartAndSendsTheAbort) {
   EXPECT_TRUE(eventually([&] { return exit_code("rc-2").has_value(); }, 10s, kScreenPoll));
   EXPECT_EQ(exit_code("rc-2"), 0);
   ASSERT_FALSE(d->poll()) << d->err();
-  for (DaemonProcess* p : {b.get(), d.get()}) {
-    p->signal(SIGTERM);
-    const auto s = p->wait();
-    ASSERT_TRUE(s);
-    EXPECT_TRUE(s->exited && s->code == 0) << s->describe();
-  }
+  stop_and_expect_exit_0(*b);
+  stop_and_expect_exit_0(*d);
 }
 
 }  // namespace

@@ -43,12 +43,6 @@ class LauvsimdDds : public ::testing::Test {
     o.args.insert(o.args.end(), extra.begin(), extra.end());
     return std::make_unique<DaemonProcess>(dir_.path(), o);
   }
-  static void stop_and_expect_exit_0(DaemonProcess& p) {
-    p.signal(SIGTERM);
-    const auto s = p.wait();
-    ASSERT_TRUE(s) << "lauvsimd did not stop";
-    EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << p.err();
-  }
   TestDir dir_;
 };
 

@@ -236,6 +236,22 @@ inline RunResult run_lauvsimd(const std::filesystem::path& dir, std::vector<std:
   return r;
 }
 
+/// SIGTERM, then the clean stop every program here promises: exit code 0.
+inline void stop_and_expect_exit_0(DaemonProcess& p) {
+  p.signal(SIGTERM);
+  const auto s = p.wait();
+  ASSERT_TRUE(s) << "did not stop";
+  EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << p.err();
+}
+
+/// SIGKILL (a crash, or an operator's kill -9) and the reaping of it.
+inline void kill_and_reap(DaemonProcess& p) {
+  p.signal(SIGKILL);
+  const auto s = p.wait();
+  ASSERT_TRUE(s) << "did not end";
+  EXPECT_EQ(s->signal, SIGKILL) << s->describe();
+}
+
 /// The hex digits after "state-hash: " in the summary; "" if it is missing.
 inline std::string state_hash_of(const std::string& out) {
   const std::string key = "state-hash: ";
