@@ -197,11 +197,19 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id (74: the bridge's shore side)");
   app.add_option("--profile", o.profile,
                  "Cyclone XML profile (config/cyclonedds/shore-link.xml); default: loopback");
-  app.add_option("--vehicle", o.vehicles, "follow this vehicle before it is discovered (repeat)");
+  const CLI::Validator vehicle_name(
+      [](std::string& v) {
+        return valid_vehicle_name(v) ? std::string()
+                                     : "'" + v + "' is not a vehicle name (letters, digits, _)";
+      },
+      "VEHICLE");
+  app.add_option("--vehicle", o.vehicles, "follow this vehicle before it is discovered (repeat)")
+      ->check(vehicle_name);
   auto* lines =
       app.add_flag("--lines", o.lines, "no screen: one key=value line per update on stdout");
   app.add_option("--abort", o.abort_vehicle,
                  "send an abort to this vehicle, wait for it to report ABORTED, exit")
+      ->check(vehicle_name)
       ->excludes(lines);
   app.add_option("--reason", o.reason, "the abort's reason (for the vehicle's log, <= 63 bytes)")
       ->check(CLI::Validator(
@@ -242,19 +250,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "lauvsim-console: not a terminal; use --lines for scripts\n");
     return 2;
   }
-  for (const std::string& v : o.vehicles) {
-    if (!valid_vehicle_name(v)) {
-      std::fprintf(stderr, "lauvsim-console: '%s' is not a vehicle name (letters, digits, _)\n",
-                   v.c_str());
-      return 2;
-    }
-  }
-  if (!o.abort_vehicle.empty() && !valid_vehicle_name(o.abort_vehicle)) {
-    std::fprintf(stderr, "lauvsim-console: '%s' is not a vehicle name (letters, digits, _)\n",
-                 o.abort_vehicle.c_str());
-    return 2;
-  }
-
   // Before ncurses starts: it keeps handlers that are already installed.
   struct sigaction sa {};
   sa.sa_handler = on_signal;
