@@ -29,14 +29,13 @@ verify_unit "$tmp/lauvsim-bridge.service" lauvsim-bridge
 security_at_most "$unit" "$max_exposure"
 
 echo "== supervision and identity"
-value() { sed -n "s/^$1=//p" "$2" | tail -n1; }
-[[ $(value Restart "$unit") == always ]] || bad "not Restart=always: a lost link must not end it"
-[[ $(value StartLimitIntervalSec "$unit") == 0 ]] || bad "StartLimitIntervalSec is not 0: it would give up"
+[[ $(unit_value Restart "$unit") == always ]] || bad "not Restart=always: a lost link must not end it"
+[[ $(unit_value StartLimitIntervalSec "$unit") == 0 ]] || bad "StartLimitIntervalSec is not 0: it would give up"
 for k in Requires BindsTo PartOf; do
-  [[ -z $(value $k "$unit") ]] || bad "$k= ties it to another unit's restarts"
+  [[ -z $(unit_value $k "$unit") ]] || bad "$k= ties it to another unit's restarts"
 done
-[[ $(value RestrictRealtime "$unit") == yes ]] || bad "RestrictRealtime= is not yes: it needs no real time"
-[[ $(value User "$unit") == "$(value User "$daemon_unit")" ]] || bad "User= differs from lauvsimd's"
+[[ $(unit_value RestrictRealtime "$unit") == yes ]] || bad "RestrictRealtime= is not yes: it needs no real time"
+[[ $(unit_value User "$unit") == "$(unit_value User "$daemon_unit")" ]] || bad "User= differs from lauvsimd's"
 
 echo "== system calls in service"
 allowed_syscalls "$unit" "$tmp/allowed"

@@ -28,24 +28,23 @@ verify_unit "$tmp/lauvsimd.service" lauvsimd
 security_at_most "$unit" "$max_exposure"
 
 echo "== the unit and config/lauvsimd.yaml agree"
-value() { sed -n "s/^$1=//p" "$unit" | tail -n1; }
 priority=$(sed -n 's/^ *priority: *\([0-9]*\).*/\1/p' "$config" | head -n1)
-rtprio=$(value LimitRTPRIO)
+rtprio=$(unit_value LimitRTPRIO "$unit")
 [[ -n $priority && -n $rtprio ]] || bad "cannot read loop.priority ($priority) or LimitRTPRIO ($rtprio)"
 if [[ -n $priority && -n $rtprio ]] && ((rtprio < priority)); then
   bad "LimitRTPRIO=$rtprio is below loop.priority $priority: SCHED_FIFO would be refused"
 fi
-[[ $(value LimitMEMLOCK) == infinity ]] || bad "LimitMEMLOCK is not infinity: mlockall(MCL_FUTURE) would fail"
+[[ $(unit_value LimitMEMLOCK "$unit") == infinity ]] || bad "LimitMEMLOCK is not infinity: mlockall(MCL_FUTURE) would fail"
 # The loop thread alone is raised by the daemon; a unit-wide policy would
 # make every thread FIFO, and RestrictRealtime=yes would refuse the loop.
-[[ -z $(value CPUSchedulingPolicy) ]] || bad "CPUSchedulingPolicy= is set for the whole service"
-[[ $(value RestrictRealtime) == no ]] || bad "RestrictRealtime= is not 'no'"
-[[ $(value Type) == notify && $(value NotifyAccess) == main ]] || bad "not Type=notify with NotifyAccess=main"
-[[ -n $(value WatchdogSec) ]] || bad "no WatchdogSec="
-families=$(value RestrictAddressFamilies)
+[[ -z $(unit_value CPUSchedulingPolicy "$unit") ]] || bad "CPUSchedulingPolicy= is set for the whole service"
+[[ $(unit_value RestrictRealtime "$unit") == no ]] || bad "RestrictRealtime= is not 'no'"
+[[ $(unit_value Type "$unit") == notify && $(unit_value NotifyAccess "$unit") == main ]] || bad "not Type=notify with NotifyAccess=main"
+[[ -n $(unit_value WatchdogSec "$unit") ]] || bad "no WatchdogSec="
+families=$(unit_value RestrictAddressFamilies "$unit")
 for f in AF_UNIX AF_INET AF_INET6 AF_NETLINK; do
   [[ " $families " == *" $f "* ]] || bad "RestrictAddressFamilies= lacks $f (DDS, sd_notify, journal)"
 done
-[[ -z $(value IPAddressDeny) ]] || bad "IPAddressDeny= is set: DDS needs the network"
+[[ -z $(unit_value IPAddressDeny "$unit") ]] || bad "IPAddressDeny= is set: DDS needs the network"
 
 exit $fail

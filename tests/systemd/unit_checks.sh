@@ -2,6 +2,9 @@
 # a unit, and the system calls its SystemCallFilter= allows. The caller sets
 # `set -euo pipefail`, defines bad() (records a failure) and owns $tmp.
 
+# unit_value KEY UNIT_FILE: the last KEY= setting (the one systemd uses), or "".
+unit_value() { sed -n "s/^$1=//p" "$2" | tail -n1; }
+
 # verify_unit UNIT_FILE NAME: no complaint that mentions NAME.
 verify_unit() {
   local file=$1 name=$2 out rc
