@@ -3,7 +3,6 @@
 // CLOCK_MONOTONIC, SCHED_FIFO at the given priority, memory locked), then
 // cyclictest itself with the same priority, interval and duration, one after
 // the other. Prints both and their ratio; writes JSON with --json.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +17,7 @@
 #include "lauv/platform/memory_lock.hpp"
 #include "lauv/platform/periodic_timer.hpp"
 #include "lauv/platform/rt_thread.hpp"
+#include "lauv/rt_tests/child_process.hpp"
 #include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
 
@@ -97,21 +97,22 @@ std::optional<lauv::rt_tests::CyclictestHistogram> run_cyclictest(int priority, 
   }
   const std::string hist = std::string(dir) + "/hist.txt";
   const std::string out = std::string(dir) + "/out.txt";
-  const std::string cmd = "cyclictest -m -p " + std::to_string(priority) + " -i " +
-                          std::to_string(interval_us) + " -D " + std::to_string(duration_s) +
-                          " -q -h " + std::to_string(kRangeUs) + " --histfile=" + hist + " >" +
-                          out + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  lauv::rt_tests::SpawnOptions output_file;
+  output_file.output = out;
+  const pid_t pid = lauv::rt_tests::spawn(
+      {"cyclictest", "-m", "-p", std::to_string(priority), "-i", std::to_string(interval_us), "-D",
+       std::to_string(duration_s), "-q", "-h", std::to_string(kRangeUs), "--histfile=" + hist},
+      output_file);
+  const int rc = pid > 0 ? lauv::rt_tests::wait_exit(pid) : -1;
   hist_text = lauv::rt_tests::read_text(hist);
   const std::string output = lauv::rt_tests::read_text(out);
   std::remove(hist.c_str());
   std::remove(out.c_str());
   rmdir(dir);
-  if (rc == -1 || !WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
+  if (rc != 0) {
     error = "cyclictest failed (" +
-            std::string(WIFEXITED(rc) && WEXITSTATUS(rc) == 127
-                            ? "not installed: apt install rt-tests"
-                            : "exit " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1)) +
+            (pid <= 0 ? std::string("not installed: apt install rt-tests")
+                      : "exit " + std::to_string(rc)) +
             "): " + output.substr(0, 500);
     return std::nullopt;
   }
