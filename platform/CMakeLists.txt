@@ -9,6 +9,7 @@ add_library(lauv_platform
   src/privileges.cpp
   src/rt_thread.cpp
   src/systemd_notify.cpp
+  src/tick_rate.cpp
 )
 add_library(lauv::platform ALIAS lauv_platform)
 target_include_directories(lauv_platform PUBLIC

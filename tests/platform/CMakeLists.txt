@@ -12,3 +12,4 @@ lauv_add_test(platform_rt_thread_test SOURCES rt_thread_test.cpp LIBS lauv::plat
 lauv_add_test(platform_spsc_queue_test SOURCES spsc_queue_test.cpp LIBS lauv::platform
   LABELS concurrency)
 lauv_add_test(platform_systemd_notify_test SOURCES systemd_notify_test.cpp LIBS lauv::platform)
+lauv_add_test(platform_tick_rate_test SOURCES tick_rate_test.cpp LIBS lauv::platform)
