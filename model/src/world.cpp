@@ -14,6 +14,24 @@ namespace {
 
 constexpr int kMaxContactsPerPair = 8;
 
+// The largest rotation (rad) a body may make in one step for ODE to be handed
+// it. ODE advances its quaternion by ½·h·ω⊗q and normalises the sum: beyond
+// h·|ω| of about 2.7e154 the squared norm overflows and the quaternion becomes
+// zero or NaN, and on a NaN ODE aborts the process (dxNormalize4). Nothing
+// physical comes near this bound; it leaves ODE's rounding a wide margin.
+constexpr double kMaxRotationPerStep = 1e150;
+
+bool all_finite(const ActuatorState& s) {
+  bool finite = std::isfinite(s.rpm);
+  for (const double a : s.fin_angle)
+    finite = finite && std::isfinite(a);
+  return finite;
+}
+
+bool all_finite(const VehicleState& s) {
+  return s.position.allFinite() && s.attitude.coeffs().allFinite() && s.nu.allFinite();
+}
+
 std::uint64_t stream_seed(std::uint64_t master, const char* stream) {
   return RandomStream::derive_seed(master, RandomStream::hash_name(stream));
 }
@@ -80,6 +98,23 @@ struct World::Vehicle {
   Vector6 nu_dot = Vector6::Zero();
   dBodyID body = nullptr;
   dGeomID hull = nullptr;
+
+  // The step being computed (World::step), committed only when every vehicle's
+  // is finite. Kept here rather than in a per-step container: no allocation.
+  struct Next {
+    ActuatorState actuators;   // at the end of the step
+    ActuationInput actuation;  // what the hull feels during it
+    Vector6 nu_dot = Vector6::Zero();
+    VehicleState state;  // RK4: rk4_step's result; ODE: read back after dWorldStep
+    Wrench wrench;       // ODE: what the body is handed
+  } next;
+  // ODE's body as it was before dWorldStep, put back if the step fails.
+  struct OdeBody {
+    dVector3 position;
+    dQuaternion attitude;
+    dVector3 linear_velocity;
+    dVector3 angular_velocity;
+  } before;
 
   Vehicle(const std::string& n, const VehicleParams& p, const VehicleState& s)
       : name(n), model(p), rigid_body(rigid_body_at_cg(p)), actuators(p), state(s) {}
@@ -213,65 +248,116 @@ void World::collide() {
   dSpaceCollide(ode_->space, this, [](void* d, dGeomID a, dGeomID b) { near_callback(d, a, b); });
 }
 
+bool World::prepare(Vehicle& v, const Vector3& current) const {
+  const double dt = config_.step;
+  // Actuators first: the forces of this step see the actuator state at its end
+  // (design.md step order). Stepped on a copy, so that the committed state
+  // stays as it is until the whole world's step is known to be finite.
+  ActuatorDynamics actuators = v.actuators;
+  actuators.step(dt);
+  v.next.actuators = actuators.state();
+  v.next.actuation = actuators.actuation();
+  if (!all_finite(v.next.actuators))
+    return false;
+  v.next.nu_dot = v.model.acceleration(v.state, v.next.actuation, current);
+  if (!v.next.nu_dot.allFinite())
+    return false;
+  if (config_.integrator == Integrator::kRk4) {
+    v.next.state = rk4_step(v.model, v.state, v.next.actuation, current, dt);
+    return all_finite(v.next.state);
+  }
+  v.next.wrench = wrench_for_acceleration(v.rigid_body, v.state, v.next.nu_dot);
+  if (!v.next.wrench.force_world.allFinite() || !v.next.wrench.torque_world.allFinite())
+    return false;
+  // The rotation ODE will integrate: ω at the end of its (semi-implicit Euler) step, times dt.
+  const Vector3 omega_next = v.state.nu.tail<3>() + dt * v.next.nu_dot.tail<3>();
+  const double rotation = (dt * omega_next).norm();
+  return std::isfinite(rotation) && rotation <= kMaxRotationPerStep;
+}
+
+bool World::step_ode(VehicleId& failing) {
+  for (auto& v : vehicles_) {
+    const Wrench& w = v->next.wrench;
+    dBodySetForce(v->body, w.force_world.x(), w.force_world.y(), w.force_world.z());
+    dBodySetTorque(v->body, w.torque_world.x(), w.torque_world.y(), w.torque_world.z());
+    Vehicle::OdeBody& b = v->before;
+    const dReal* p = dBodyGetPosition(v->body);
+    const dReal* q = dBodyGetQuaternion(v->body);
+    const dReal* lv = dBodyGetLinearVel(v->body);
+    const dReal* av = dBodyGetAngularVel(v->body);
+    for (int k = 0; k < 3; ++k) {
+      b.position[k] = p[k];
+      b.linear_velocity[k] = lv[k];
+      b.angular_velocity[k] = av[k];
+    }
+    for (int k = 0; k < 4; ++k)
+      b.attitude[k] = q[k];
+  }
+  const int contacts_before = last_contacts_;
+  collide();
+  dWorldStep(ode_->world, config_.step);
+  if (ode_->contacts)
+    dJointGroupEmpty(ode_->contacts);
+  failing = -1;
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    Vehicle& v = *vehicles_[i];
+    CgState cg;
+    const dReal* p = dBodyGetPosition(v.body);
+    const dReal* q = dBodyGetQuaternion(v.body);
+    const dReal* lv = dBodyGetLinearVel(v.body);
+    const dReal* av = dBodyGetAngularVel(v.body);
+    cg.position = {p[0], p[1], p[2]};
+    cg.attitude = Quaternion(q[0], q[1], q[2], q[3]);
+    cg.velocity_world = {lv[0], lv[1], lv[2]};
+    cg.omega_world = {av[0], av[1], av[2]};
+    v.next.state = cb_state_of(v.rigid_body, cg);
+    // ODE's quaternion is unit after its step; a zero one means its
+    // normalisation overflowed.
+    const bool ok = all_finite(v.next.state) && cg.attitude.squaredNorm() > 0.5;
+    if (failing < 0 && !ok)
+      failing = static_cast<VehicleId>(i);
+  }
+  if (failing < 0)
+    return true;
+  // Put every body back where it was, so that ODE holds no NaN or infinity.
+  for (auto& v : vehicles_) {
+    const Vehicle::OdeBody& b = v->before;
+    dBodySetPosition(v->body, b.position[0], b.position[1], b.position[2]);
+    dBodySetQuaternion(v->body, b.attitude);
+    dBodySetLinearVel(v->body, b.linear_velocity[0], b.linear_velocity[1], b.linear_velocity[2]);
+    dBodySetAngularVel(v->body, b.angular_velocity[0], b.angular_velocity[1],
+                       b.angular_velocity[2]);
+  }
+  last_contacts_ = contacts_before;
+  return false;
+}
+
 void World::step() {
   if (failed())
     return;
-  const double dt = config_.step;
+  // Update, then commit: every vehicle's next actuator state, ν̇ and next state
+  // (or ODE wrench) are computed and checked before any of them is committed,
+  // so that a failing step leaves the whole world as it was.
   const Vector3 current = environment_.current_ned();
-  // Actuators first: the forces of this step see the actuator state at its end
-  // (design.md step order).
-  for (auto& v : vehicles_)
-    v->actuators.step(dt);
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    Vehicle& v = *vehicles_[i];
-    v.nu_dot = v.model.acceleration(v.state, v.actuators.actuation(), current);
-    if (!v.nu_dot.allFinite()) {
+    if (!prepare(*vehicles_[i], current)) {
       failed_vehicle_ = static_cast<VehicleId>(i);
       return;
     }
   }
-
-  if (config_.integrator == Integrator::kRk4) {
-    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-      Vehicle& v = *vehicles_[i];
-      const VehicleState next = rk4_step(v.model, v.state, v.actuators.actuation(), current, dt);
-      if (!next.nu.allFinite() || !next.position.allFinite() ||
-          !next.attitude.coeffs().allFinite()) {
-        failed_vehicle_ = static_cast<VehicleId>(i);
-        return;
-      }
-      v.state = next;
-    }
-  } else {
-    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-      const Wrench w = wrench_for_acceleration(vehicles_[i]->rigid_body, vehicles_[i]->state,
-                                               vehicles_[i]->nu_dot);
-      if (!w.force_world.allFinite() || !w.torque_world.allFinite()) {
-        failed_vehicle_ = static_cast<VehicleId>(i);
-        return;
-      }
-      const auto& v = vehicles_[i];
-      dBodySetForce(v->body, w.force_world.x(), w.force_world.y(), w.force_world.z());
-      dBodySetTorque(v->body, w.torque_world.x(), w.torque_world.y(), w.torque_world.z());
-    }
-    collide();
-    dWorldStep(ode_->world, dt);
-    if (ode_->contacts)
-      dJointGroupEmpty(ode_->contacts);
-    for (auto& v : vehicles_) {
-      CgState cg;
-      const dReal* p = dBodyGetPosition(v->body);
-      const dReal* q = dBodyGetQuaternion(v->body);
-      const dReal* lv = dBodyGetLinearVel(v->body);
-      const dReal* av = dBodyGetAngularVel(v->body);
-      cg.position = {p[0], p[1], p[2]};
-      cg.attitude = Quaternion(q[0], q[1], q[2], q[3]);
-      cg.velocity_world = {lv[0], lv[1], lv[2]};
-      cg.omega_world = {av[0], av[1], av[2]};
-      v->state = cb_state_of(v->rigid_body, cg);
+  if (config_.integrator == Integrator::kOde) {
+    VehicleId failing = -1;
+    if (!step_ode(failing)) {
+      failed_vehicle_ = failing;
+      return;
     }
   }
-  environment_.step(dt);
+  for (auto& v : vehicles_) {
+    v->actuators.set_state(v->next.actuators);
+    v->nu_dot = v->next.nu_dot;
+    v->state = v->next.state;
+  }
+  environment_.step(config_.step);
   ++tick_;
 }
 

@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "lauv_params.hpp"
 
@@ -268,6 +271,229 @@ TEST(World, NonFiniteDynamicsStopTheWorldInsteadOfReachingTheState) {
     EXPECT_EQ(w.state(0).nu, manoeuvring_state().nu);  // nothing advanced
     w.step();
     EXPECT_EQ(w.tick(), 0);
+  }
+}
+
+// Everything World shows, as named raw doubles.
+struct Observables {
+  std::vector<std::string> names;
+  std::vector<double> values;
+
+  void add(const std::string& name, const double* begin, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      names.push_back(n == 1 ? name : name + "[" + std::to_string(i) + "]");
+      values.push_back(begin[i]);
+    }
+  }
+  void add(const std::string& name, double value) { add(name, &value, 1); }
+};
+
+// Of one vehicle: state, actuator state, command and last acceleration.
+void add_observables(Observables& out, const World& w, VehicleId id, const std::string& prefix) {
+  const VehicleState& s = w.state(id);
+  out.add(prefix + "position", s.position.data(), 3);
+  out.add(prefix + "attitude", s.attitude.coeffs().data(), 4);
+  out.add(prefix + "nu", s.nu.data(), 6);
+  const ActuatorState& a = w.actuator_state(id);
+  out.add(prefix + "rpm", a.rpm);
+  out.add(prefix + "fin_angle", a.fin_angle.data(), a.fin_angle.size());
+  const ActuatorCommand& c = w.command(id);
+  out.add(prefix + "command.thruster", c.thruster);
+  out.add(prefix + "command.fin_angle", c.fin_angle.data(), c.fin_angle.size());
+  out.add(prefix + "last_acceleration", w.last_acceleration(id).data(), 6);
+}
+
+Observables observables(const World& w, VehicleId id) {
+  Observables out;
+  add_observables(out, w, id, "");
+  return out;
+}
+
+// Of the whole world: tick, contacts, current, then every vehicle.
+Observables observables(const World& w) {
+  Observables out;
+  out.add("tick", static_cast<double>(w.tick()));
+  out.add("last_contact_count", w.last_contact_count());
+  const Vector3 current = w.environment().current_ned();
+  out.add("current_ned", current.data(), 3);
+  for (VehicleId id = 0; id < w.vehicle_count(); ++id)
+    add_observables(out, w, id, "vehicle " + std::to_string(id) + ": ");
+  return out;
+}
+
+// Bit for bit (memcmp, so that -0.0 differs from 0.0 and a NaN is seen).
+void expect_same_bits(const Observables& got, const Observables& expected) {
+  ASSERT_EQ(got.names, expected.names);
+  int differing = 0;
+  for (std::size_t i = 0; i < got.values.size(); ++i) {
+    if (std::memcmp(&got.values[i], &expected.values[i], sizeof(double)) != 0) {
+      ++differing;
+      ADD_FAILURE() << got.names[i] << " is " << got.values[i] << ", expected "
+                    << expected.values[i];
+    }
+  }
+  EXPECT_EQ(differing, 0);
+}
+
+// A world under a random current (sigma > 0, so that a step moves it). Its
+// mean is zero, so that an absurd vehicle in pure surge has no lift moment in
+// the first step (the random part starts at zero).
+WorldConfig fleet_config(Integrator integrator, double step) {
+  WorldConfig cfg;
+  cfg.integrator = integrator;
+  cfg.step = step;
+  cfg.seed = 11;
+  cfg.environment.current.sigma = 0.05;
+  cfg.environment.current.time_constant = 10;
+  return cfg;
+}
+
+// The k-th vehicle of a fleet: manoeuvring, or in pure surge at `speed` if
+// `absurd`, and commanded away from its actuator state, so that a step moves
+// its actuators. An absurd vehicle has its CG at the CB and its thruster
+// commanded only, so that no moment (surge coupling into pitch through
+// m·S(r_g), fins) makes it rotate.
+VehicleId add_fleet_vehicle(World& w, int k, bool absurd = false, double speed = 0.0) {
+  VehicleState s = manoeuvring_state();
+  s.position.y() = 20.0 * k;
+  VehicleParams p = lauv_params();
+  if (absurd) {
+    s.nu = Vector6::Zero();
+    s.nu(0) = speed;
+    p.mass.r_g = Vector3::Zero();
+  }
+  const VehicleId id = w.add_vehicle("auv" + std::to_string(k), p, s);
+  ActuatorCommand c;
+  c.thruster = 0.5 + 0.1 * k;
+  if (!absurd)
+    c.fin_angle = {0.1, -0.05 * k, 0.02, 0.1};
+  w.set_command(id, c);
+  return id;
+}
+
+// `vehicles` vehicles of which vehicle `bad` is at the surge speed `bad_speed`.
+std::unique_ptr<World> world_with_one_absurd_vehicle(Integrator integrator, double step,
+                                                     int vehicles, VehicleId bad,
+                                                     double bad_speed) {
+  auto w = std::make_unique<World>(fleet_config(integrator, step));
+  for (int k = 0; k < vehicles; ++k)
+    add_fleet_vehicle(*w, k, k == bad, bad_speed);
+  return w;
+}
+
+// Steps until the world fails (or `max_steps`), and checks that the failing
+// step changed nothing: every vehicle's state, actuator state, command and
+// last acceleration, the current, the tick and the contact count are the bits
+// from before it, and so are they after one more step. Returns the number of
+// steps that succeeded.
+std::int64_t expect_failing_step_commits_nothing(World& w, VehicleId bad, int max_steps) {
+  Observables before = observables(w);
+  for (int i = 0; i < max_steps && !w.failed(); ++i) {
+    before = observables(w);
+    w.step();
+  }
+  EXPECT_TRUE(w.failed());
+  EXPECT_EQ(w.failed_vehicle(), bad);
+  expect_same_bits(observables(w), before);
+  const std::int64_t succeeded = w.tick();
+  w.step();  // a failed world stays where it was
+  EXPECT_TRUE(w.failed());
+  EXPECT_EQ(w.failed_vehicle(), bad);
+  expect_same_bits(observables(w), before);
+  return succeeded;
+}
+
+TEST(World, FailedRk4StepCommitsNothingForAnyVehicle) {
+  // 1e200 m/s: u|u| overflows in the model at the start of the step. 1e150 m/s:
+  // the model is finite at the start (u|u| = 1e300), but RK4's second stage,
+  // at u + dt/2·u̇ ≈ −6e296 m/s, overflows, after the earlier vehicles' next
+  // states were found.
+  for (const double speed : {1e200, 1e150}) {
+    for (const VehicleId bad : {2, 1, 0}) {
+      SCOPED_TRACE(::testing::Message() << "speed " << speed << ", absurd vehicle " << bad);
+      auto w = world_with_one_absurd_vehicle(Integrator::kRk4, 0.01, 3, bad, speed);
+      EXPECT_EQ(expect_failing_step_commits_nothing(*w, bad, 10), 0);
+    }
+  }
+}
+
+TEST(World, FailedRk4StepAfterGoodStepsCommitsNothing) {
+  // 1e4 m/s is finite for the model but far outside RK4's stability region at
+  // this step: the speed grows every step until it overflows. The steps before
+  // leave non-zero accelerations and moved actuators that must survive the failing one.
+  auto w = world_with_one_absurd_vehicle(Integrator::kRk4, 0.01, 4, 2, 1e4);
+  EXPECT_GT(expect_failing_step_commits_nothing(*w, 2, 100), 0);
+  EXPECT_NE(w->last_acceleration(0), Vector6::Zero());
+}
+
+TEST(World, FailedOdeStepCommitsNothingForAnyVehicle) {
+  // 1e200 m/s fails in the model in the first step; 1e100 m/s gives a finite
+  // first step (to about −1.3e197 m/s) and fails in the model in the second.
+  for (const double speed : {1e200, 1e100}) {
+    for (const VehicleId bad : {2, 1, 0}) {
+      SCOPED_TRACE(::testing::Message() << "speed " << speed << ", absurd vehicle " << bad);
+      auto w = world_with_one_absurd_vehicle(Integrator::kOde, 0.01, 3, bad, speed);
+      const std::int64_t good_steps = expect_failing_step_commits_nothing(*w, bad, 10);
+      EXPECT_EQ(good_steps, speed == 1e100 ? 1 : 0);
+    }
+  }
+}
+
+TEST(World, NonFiniteOdeResultIsNotCommitted) {
+  // The model and the wrench are finite (u̇ ≈ −1.3e299 m/s² at 1e150 m/s), but
+  // ODE's own Euler update over an absurd 1e10 s step overflows the velocity:
+  // what is read back from ODE is not finite. In pure surge without fins or
+  // current, no moment makes the rotation overflow first (see the next test).
+  for (const VehicleId bad : {2, 1, 0}) {
+    SCOPED_TRACE(::testing::Message() << "absurd vehicle " << bad);
+    auto w = world_with_one_absurd_vehicle(Integrator::kOde, 1e10, 3, bad, 1e150);
+    EXPECT_EQ(expect_failing_step_commits_nothing(*w, bad, 10), 0);
+  }
+}
+
+TEST(World, RotationOdeCannotTakeStopsTheWorldBeforeOde) {
+  // With the fins deflected, the fin moment (∝ u|u|·δ) is finite, but the
+  // rotation ODE would integrate is not: at 1e150 m/s over a 1e10 s step ω
+  // itself overflows in ODE's update and ODE aborts the process on the NaN
+  // quaternion; at 1e80 m/s over 0.01 s ω stays finite, but the rotation
+  // (about 1.5e155 rad) overflows ODE's quaternion normalisation, which
+  // silently leaves a zero quaternion. Either way the step must fail before
+  // ODE runs.
+  struct Case {
+    double step, speed;
+  };
+  for (const Case c : {Case{1e10, 1e150}, Case{0.01, 1e80}}) {
+    for (const VehicleId bad : {2, 1}) {
+      SCOPED_TRACE(::testing::Message() << "step " << c.step << ", absurd vehicle " << bad);
+      auto w = world_with_one_absurd_vehicle(Integrator::kOde, c.step, 3, bad, c.speed);
+      ActuatorCommand fins;
+      fins.fin_angle = {0.1, 0.1, 0.1, 0.1};
+      w->set_command(bad, fins);
+      EXPECT_EQ(expect_failing_step_commits_nothing(*w, bad, 10), 0);
+    }
+  }
+}
+
+TEST(World, VehiclesOfOneWorldStepAsIfAlone) {
+  // Without collisions, a world of several vehicles gives each one the bits it
+  // would get alone (the current is the world's: the same for the same seed).
+  for (Integrator integrator : {Integrator::kOde, Integrator::kRk4}) {
+    SCOPED_TRACE(integrator == Integrator::kOde ? "ode" : "rk4");
+    constexpr int kVehicles = 3;
+    constexpr int kSteps = 200;
+    World together(fleet_config(integrator, 0.01));
+    for (int k = 0; k < kVehicles; ++k)
+      add_fleet_vehicle(together, k);
+    for (int i = 0; i < kSteps; ++i)
+      together.step();
+    ASSERT_FALSE(together.failed());
+    for (int k = 0; k < kVehicles; ++k) {
+      World alone(fleet_config(integrator, 0.01));
+      const VehicleId id = add_fleet_vehicle(alone, k);
+      for (int i = 0; i < kSteps; ++i)
+        alone.step();
+      expect_same_bits(observables(alone, id), observables(together, k));
+    }
   }
 }
 

@@ -1,7 +1,8 @@
 // The simulated world: any number of vehicles in one body of water, advanced
 // one fixed step at a time. This is the physics half of the daemon's step
 // (design.md, steps 2–3): actuator dynamics, then each vehicle's hydrodynamic
-// wrench, then one ODE dWorldStep for all of them.
+// wrench, then one ODE dWorldStep for all of them. A step is computed for
+// every vehicle before it is committed for any (see step()).
 //
 // Determinism: dWorldStep (not QuickStep, which draws random numbers), ODE's
 // random seed set at construction, single-threaded, vehicles stepped in the
@@ -58,10 +59,28 @@ class World {
   /// Sets the actuator state directly (e.g. a vehicle already at cruise rpm).
   void set_actuator_state(VehicleId id, const ActuatorState& state);
 
-  /// Advances every vehicle by one step. If a vehicle's dynamics are not
-  /// finite (a state the model cannot carry, e.g. an absurd initial speed),
-  /// nothing is advanced, failed() becomes true and every later step() does
-  /// nothing: a NaN never reaches the state (nor ODE, which aborts on one).
+  /// Advances every vehicle by one step, all or nothing (update, then commit).
+  /// First, for every vehicle in the order added and without changing anything
+  /// visible, it computes the actuator state at the end of the step, ν̇ and
+  /// either the next state (RK4) or the wrench for ODE, and checks that each is
+  /// finite (for ODE also that the step's rotation, |ω + dt·ω̇|·dt, is at most
+  /// 1e150 rad, near where ODE's quaternion update overflows and ODE aborts).
+  /// For ODE, dWorldStep runs only once every vehicle passed, and the states
+  /// it gives are checked too (finite, non-zero quaternion) before any is
+  /// committed. Only if everything passed are all of them committed, the
+  /// current advanced and tick() counted. Without vehicle collisions, each
+  /// vehicle's step gives the bits it would give in a world of its own.
+  ///
+  /// Otherwise (a state the model cannot carry, e.g. an absurd speed) nothing
+  /// is committed: every vehicle's state(), actuator_state(), command() and
+  /// last_acceleration(), the environment's current, tick() and
+  /// last_contact_count() are bit for bit what they were before the call, and
+  /// if dWorldStep ran, ODE's bodies are put back to their position,
+  /// quaternion and velocities from before it (ODE never keeps a non-finite
+  /// result, and is never handed a non-finite wrench). failed() becomes true,
+  /// failed_vehicle() is the first vehicle found failing (one that failed
+  /// before dWorldStep if any did, else the first whose ODE result failed the
+  /// check), and every later step() does nothing.
   void step();
   bool failed() const { return failed_vehicle_ >= 0; }
   VehicleId failed_vehicle() const { return failed_vehicle_; }
@@ -87,6 +106,13 @@ class World {
   struct Ode;
   static void near_callback(void* data, void* geom_a, void* geom_b);
   void collide();
+  /// Computes `v.next` from its committed state; false if any of it is not
+  /// finite (or, for ODE, a rotation ODE cannot take). Changes nothing else.
+  bool prepare(Vehicle& v, const Vector3& current) const;
+  /// Hands ODE the prepared wrenches, runs dWorldStep and reads the result into
+  /// each `next.state`. If a result is not finite, puts every ODE body back as
+  /// it was, sets `failing` to the first such vehicle and returns false.
+  bool step_ode(VehicleId& failing);
   Vehicle& vehicle(VehicleId id);
   const Vehicle& vehicle(VehicleId id) const;
 
