@@ -3,6 +3,9 @@
 add_library(lauv_model
   src/types.cpp
   src/yaml_reader.cpp
+  src/config_reader.cpp
+  src/config_validator.cpp
+  src/config_key_table.cpp
   src/vehicle_file.cpp
   src/hydrodynamics.cpp
   src/random_stream.cpp
@@ -22,5 +25,5 @@ add_library(lauv::model ALIAS lauv_model)
 target_include_directories(lauv_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lauv_model
-  PUBLIC Eigen3::Eigen PkgConfig::ODE yaml-cpp
+  PUBLIC Eigen3::Eigen PkgConfig::ODE yaml-cpp lauv::platform
   PRIVATE lauv::build_flags)

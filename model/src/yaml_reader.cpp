@@ -46,7 +46,8 @@ bool is_plain_or_tagged(const YAML::Node& node, const char* type_tag) {
   return tag == "?" || tag == type_tag;
 }
 
-std::string list(std::initializer_list<const char*> items) {
+template <class Items>
+std::string list(const Items& items) {
   std::string out;
   for (const char* c : items) {
     out += out.empty() ? "" : ", ";
@@ -88,8 +89,22 @@ struct YamlSection::File {
   std::map<std::string, int> lines;  // dotted key -> 1-based line of its value
 };
 
+YamlSection::KeyList YamlSection::key_list(Keys required, Keys optional) {
+  KeyList keys;
+  for (const char* k : required)
+    keys.push_back({k, true});
+  for (const char* k : optional)
+    keys.push_back({k, false});
+  return keys;
+}
+
 YamlSection YamlSection::parse(std::string_view text, const std::string& source, Keys required,
                                Keys optional) {
+  return parse(text, source, key_list(required, optional));
+}
+
+YamlSection YamlSection::parse(std::string_view text, const std::string& source,
+                               const KeyList& keys) {
   auto file = std::make_shared<File>();
   file->source = source;
   std::vector<YAML::Node> docs;
@@ -102,6 +117,10 @@ YamlSection YamlSection::parse(std::string_view text, const std::string& source,
     throw ConfigFileError(source, line, "", "malformed YAML: " + e.msg + column);
   }
   if (docs.empty()) {
+    std::vector<const char*> required;
+    for (const KeySpec& k : keys)
+      if (k.required)
+        required.push_back(k.key);
     throw ConfigFileError(source, 0, "",
                           "the file is empty; expected a mapping of keys (" + list(required) + ")");
   }
@@ -109,16 +128,19 @@ YamlSection YamlSection::parse(std::string_view text, const std::string& source,
     throw ConfigFileError(source, line_of(docs[1]), "",
                           "expected one YAML document, got " + std::to_string(docs.size()));
   }
-  return YamlSection(std::move(file), docs[0], "", 1, required, optional);
+  return YamlSection(std::move(file), docs[0], "", 1, keys);
 }
 
 YamlSection::YamlSection(std::shared_ptr<File> file, const YAML::Node& node, std::string path,
-                         int line, Keys required, Keys optional)
+                         int line, const KeyList& keys)
     : file_(std::move(file)), path_(std::move(path)), line_(line) {
-  for (const char* k : required)
-    entries_.push_back(Entry{k, YAML::Node(), 0, false, true});
-  for (const char* k : optional)
-    entries_.push_back(Entry{k, YAML::Node(), 0, false, false});
+  // Required keys first, as the error that lists them has always shown them.
+  for (const KeySpec& k : keys)
+    if (k.required)
+      entries_.push_back(Entry{k.key, YAML::Node(), 0, false, true});
+  for (const KeySpec& k : keys)
+    if (!k.required)
+      entries_.push_back(Entry{k.key, YAML::Node(), 0, false, false});
   auto all_keys = [&] {
     std::string out;
     for (const Entry& e : entries_) {
@@ -322,6 +344,10 @@ std::vector<std::string> YamlSection::texts(const char* key) const {
 }
 
 std::string YamlSection::choice(const char* key, std::initializer_list<const char*> choices) const {
+  return choice(key, std::vector<const char*>(choices));
+}
+
+std::string YamlSection::choice(const char* key, const std::vector<const char*>& choices) const {
   const std::string value = text(key);
   for (const char* c : choices) {
     if (value == c)
@@ -364,11 +390,27 @@ Vector3 YamlSection::vector3(const char* key) const {
 }
 
 YamlSection YamlSection::section(const char* key, Keys required, Keys optional) const {
+  return section(key, key_list(required, optional));
+}
+
+YamlSection YamlSection::section(const char* key, const KeyList& keys) const {
   const Entry& e = get(key);
-  return YamlSection(file_, e.value, child(key), e.line, required, optional);
+  return YamlSection(file_, e.value, child(key), e.line, keys);
+}
+
+std::size_t YamlSection::sequence_size(const char* key) const {
+  const Entry& e = get(key);
+  if (!e.value.IsSequence())
+    fail(key, "expected a sequence, got " + describe(e.value));
+  return e.value.size();
 }
 
 std::vector<YamlSection> YamlSection::sections(const char* key, Keys required, Keys optional,
+                                               std::size_t min_items) const {
+  return sections(key, key_list(required, optional), min_items);
+}
+
+std::vector<YamlSection> YamlSection::sections(const char* key, const KeyList& keys,
                                                std::size_t min_items) const {
   const Entry& e = get(key);
   if (!e.value.IsSequence())
@@ -381,8 +423,8 @@ std::vector<YamlSection> YamlSection::sections(const char* key, Keys required, K
   for (std::size_t i = 0; i < e.value.size(); ++i) {
     const YAML::Node item = e.value[i];
     const int item_line = line_of(item) > 0 ? line_of(item) : e.line;
-    out.push_back(YamlSection(file_, item, child(key) + "[" + std::to_string(i) + "]", item_line,
-                              required, optional));
+    out.push_back(
+        YamlSection(file_, item, child(key) + "[" + std::to_string(i) + "]", item_line, keys));
   }
   return out;
 }

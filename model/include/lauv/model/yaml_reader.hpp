@@ -47,12 +47,20 @@ std::string read_config_file(const std::filesystem::path& path, const std::strin
 class YamlSection {
  public:
   using Keys = std::initializer_list<const char*>;
+  /// A key of a section whose keys are listed at run time (the field
+  /// declarations of config_archive.hpp).
+  struct KeySpec {
+    const char* key;
+    bool required;
+  };
+  using KeyList = std::vector<KeySpec>;
 
   /// The root mapping of `text`, which must be exactly one YAML document.
   /// `source` names the file in errors. Malformed YAML is a ConfigFileError
   /// with the parser's line and column.
   static YamlSection parse(std::string_view text, const std::string& source, Keys required,
                            Keys optional = {});
+  static YamlSection parse(std::string_view text, const std::string& source, const KeyList& keys);
 
   bool has(const char* key) const;
   /// Reading a key marks it used; a missing required key is an error.
@@ -72,18 +80,26 @@ class YamlSection {
   std::string choice(const char* key, std::initializer_list<const char*> choices) const;
   std::string choice_or(const char* key, std::initializer_list<const char*> choices,
                         const std::string& fallback) const;
+  std::string choice(const char* key, const std::vector<const char*>& choices) const;
   /// A sequence of exactly `size` finite numbers.
   std::vector<double> numbers(const char* key, std::size_t size) const;
   /// A sequence of any length of finite numbers.
   std::vector<double> number_list(const char* key) const;
   Vector3 vector3(const char* key) const;
   YamlSection section(const char* key, Keys required, Keys optional = {}) const;
+  YamlSection section(const char* key, const KeyList& keys) const;
   /// A sequence of mappings (at least `min_items`).
   std::vector<YamlSection> sections(const char* key, Keys required, Keys optional = {},
                                     std::size_t min_items = 1) const;
+  std::vector<YamlSection> sections(const char* key, const KeyList& keys,
+                                    std::size_t min_items) const;
+  /// Number of items of the sequence at `key` (an error if it is not one).
+  std::size_t sequence_size(const char* key) const;
 
   /// Line of `key` (of this section itself when not present).
   int line(const char* key) const;
+  /// Line of this section (of its key, or of the item of a sequence).
+  int own_line() const { return line_; }
   const std::string& path() const { return path_; }
   const std::string& source() const;
   /// Dotted path of a child key.
@@ -104,7 +120,8 @@ class YamlSection {
     bool required;
   };
   YamlSection(std::shared_ptr<File> file, const YAML::Node& node, std::string path, int line,
-              Keys required, Keys optional);
+              const KeyList& keys);
+  static KeyList key_list(Keys required, Keys optional);
   const Entry* find(std::string_view name) const;
   const Entry& get(const char* key) const;  // required presence
   double parse_number(const YAML::Node& node, const std::string& path, int line,
