@@ -5,7 +5,7 @@ target_compile_definitions(lauvsim-bench PRIVATE LAUV_SOURCE_DIR="${PROJECT_SOUR
 
 # The recording path: MCAP writer and DDS recorder throughput.
 add_executable(lauvsim-recording-bench recording_bench.cpp)
-target_link_libraries(lauvsim-recording-bench PRIVATE lauv::recording lauv::build_flags benchmark::benchmark)
+target_link_libraries(lauvsim-recording-bench PRIVATE lauv::recording lauv::topics lauv::build_flags benchmark::benchmark)
 
 # The sensor drivers: VehicleSensors::sample() per tick and one sample of each sensor.
 add_executable(lauvsim-drivers-bench drivers_bench.cpp)

@@ -81,40 +81,41 @@ void BM_OneSample(benchmark::State& st, StreamId which) {
     return profile;
   };
   switch (which) {
-    case StreamId::kImu:
-      p.imu = every_tick(*s.imu);
+    case stream_id<lauv_msg_Imu>:
+      p.sensor<devices::Imu>() = every_tick(*s.sensor<devices::Imu>());
       break;
-    case StreamId::kDepth:
-      p.depth = every_tick(*s.depth);
+    case stream_id<lauv_msg_DepthSensor>:
+      p.sensor<devices::Depth>() = every_tick(*s.sensor<devices::Depth>());
       break;
-    case StreamId::kGps:
-      p.gps = every_tick(*s.gps);
+    case stream_id<lauv_msg_Gps>:
+      p.sensor<devices::Gps>() = every_tick(*s.sensor<devices::Gps>());
       break;
-    case StreamId::kLbl:
-      p.lbl = every_tick(*s.lbl);
+    case stream_id<lauv_msg_LblRange>:
+      p.sensor<devices::Lbl>() = every_tick(*s.sensor<devices::Lbl>());
       break;
-    case StreamId::kDvl:
-      p.dvl = every_tick(*s.dvl);
+    case stream_id<lauv_msg_Dvl>:
+      p.sensor<devices::Dvl>() = every_tick(*s.sensor<devices::Dvl>());
       break;
     default:
-      p.altimeter = every_tick(*s.altimeter);
+      p.sensor<devices::Altimeter>() = every_tick(*s.sensor<devices::Altimeter>());
       break;
   }
   VehicleSensors sensors(p, 0, "lauv_1", GeodeticOrigin{41.185, -8.706, 0.0}, 1,
                          std::chrono::milliseconds(10));
   Truth truth;
-  truth.state.position.z() = which == StreamId::kGps ? 0.1 : 8.0;  // GPS: at the surface, with fix
+  truth.state.position.z() =
+      which == stream_id<lauv_msg_Gps> ? 0.1 : 8.0;  // GPS: at the surface, with fix
   CountingSink sink;
   std::int64_t tick = 0;
   for (auto _ : st)
     benchmark::DoNotOptimize(sensors.sample(truth.at(tick++), sink));
 }
-BENCHMARK_CAPTURE(BM_OneSample, imu, StreamId::kImu);
-BENCHMARK_CAPTURE(BM_OneSample, depth, StreamId::kDepth);
-BENCHMARK_CAPTURE(BM_OneSample, gps, StreamId::kGps);
-BENCHMARK_CAPTURE(BM_OneSample, lbl, StreamId::kLbl);
-BENCHMARK_CAPTURE(BM_OneSample, dvl, StreamId::kDvl);
-BENCHMARK_CAPTURE(BM_OneSample, altimeter, StreamId::kAltimeter);
+BENCHMARK_CAPTURE(BM_OneSample, imu, stream_id<lauv_msg_Imu>);
+BENCHMARK_CAPTURE(BM_OneSample, depth, stream_id<lauv_msg_DepthSensor>);
+BENCHMARK_CAPTURE(BM_OneSample, gps, stream_id<lauv_msg_Gps>);
+BENCHMARK_CAPTURE(BM_OneSample, lbl, stream_id<lauv_msg_LblRange>);
+BENCHMARK_CAPTURE(BM_OneSample, dvl, stream_id<lauv_msg_Dvl>);
+BENCHMARK_CAPTURE(BM_OneSample, altimeter, stream_id<lauv_msg_Altimeter>);
 
 }  // namespace
 }  // namespace lauv::drivers

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "lauv/dds/endpoint.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/recording/dds_recorder.hpp"
 #include "lauv/recording/mcap_writer.hpp"
 
@@ -50,7 +50,7 @@ void BM_DdsRecorderEndToEnd(benchmark::State& state) {
   config.domain_id = 189;
   lauv::dds::Participant p(config);
   const fs::path path = temp_file("lauv_bench_recorder");
-  const lauv::dds::TopicSpec* imu = lauv::dds::find_topic(lauv::dds::topic::kImu);
+  const lauv::dds::TopicSpec* imu = lauv::drivers::find_topic(lauv::drivers::devices::Imu::name);
   std::vector<lauv::recording::RecordedTopic> topics{{"lauv_1/imu", imu}};
   {
     lauv::recording::DdsRecorder rec(p, topics, path);

@@ -14,6 +14,7 @@ add_library(lauv_drivers
   src/lbl_driver.cpp
   src/dvl_driver.cpp
   src/altimeter_driver.cpp
+  src/device_catalogue.cpp
   src/device_profile.cpp
   src/vehicle_sensors.cpp
   src/command_check.cpp
@@ -24,3 +25,10 @@ target_include_directories(lauv_drivers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lauv_drivers PUBLIC lauv::model lauv::platform lauv::idl
   PRIVATE lauv::build_flags)
+
+# The topic catalogue (topic_catalogue.hpp): the device catalogue as DDS
+# topics, for the daemon and every tool that speaks DDS. A library of its own
+# because the drivers themselves never touch DDS.
+add_library(lauv_topics src/topic_catalogue.cpp)
+add_library(lauv::topics ALIAS lauv_topics)
+target_link_libraries(lauv_topics PUBLIC lauv::drivers lauv::dds PRIVATE lauv::build_flags)

@@ -21,6 +21,30 @@ target_include_directories(lauv_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BIN
 target_link_libraries(lauv_idl PUBLIC CycloneDDS::ddsc)
 add_library(lauv::idl ALIAS lauv_idl)
 
+# Which C struct, descriptor and scoped IDL name belong together, for every
+# struct of the IDL files (lauv/idl/message_types.hpp): generated, so that no
+# hand-kept list names the message types. Every lauvsim IDL file declares its
+# structs at the start of a line inside module lauv { module msg { ... } }.
+set(_traits "")
+set(_includes "")
+foreach(_f ${LAUV_IDL_FILES})
+  file(READ ${_f} _text)
+  if(NOT _text MATCHES "module lauv {[ \t\r\n]*module msg {")
+    message(FATAL_ERROR "${_f}: lauvsim's IDL types live in module lauv::msg")
+  endif()
+  file(RELATIVE_PATH _rel ${CMAKE_CURRENT_SOURCE_DIR} ${_f})
+  string(REGEX REPLACE "\\.idl$" ".h" _header ${_rel})
+  string(APPEND _includes "#include \"${_header}\"\n")
+  file(STRINGS ${_f} _structs REGEX "^struct [A-Za-z_][A-Za-z0-9_]*")
+  foreach(_s IN LISTS _structs)
+    string(REGEX REPLACE "^struct ([A-Za-z_][A-Za-z0-9_]*).*" "\\1" _name "${_s}")
+    string(APPEND _traits "LAUV_IDL_MESSAGE_TYPE(${_name});\n")
+  endforeach()
+endforeach()
+set(LAUV_IDL_INCLUDES "${_includes}")
+set(LAUV_IDL_TRAITS "${_traits}")
+configure_file(message_types.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/lauv/idl/message_types.hpp @ONLY)
+
 # The IDL text itself, for recordings: an MCAP channel carries its schema.
 # Preprocessor lines are dropped so the text is one self-contained definition.
 set(_schema "")

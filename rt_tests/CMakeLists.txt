@@ -25,7 +25,7 @@ set_target_properties(lauvsim-rt-loop PROPERTIES ENABLE_EXPORTS ON)  # symbols i
 target_compile_definitions(lauvsim-rt-loop PRIVATE LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(lauvsim-rt-dds rt_dds.cpp)
-target_link_libraries(lauvsim-rt-dds PRIVATE lauv::rt_stats lauv::dds CLI11::CLI11
+target_link_libraries(lauvsim-rt-dds PRIVATE lauv::rt_stats lauv::topics CLI11::CLI11
   lauv::build_flags)
 target_compile_definitions(lauvsim-rt-dds PRIVATE LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LAUVSIMD_PATH="$<TARGET_FILE:lauvsimd>")

@@ -1,5 +1,6 @@
 // lauvsim-rt-dds: lauvsimd (the built binary, mode realtime, its own domain)
-// publishing, this process subscribed to every sensor topic of lauv_1, and
+// publishing, this process subscribed to every stream of lauv_1 in the topic
+// catalogue (each device's, the actuator feedback, the ground truth), and
 // per topic: the end-to-end latency (CLOCK_REALTIME at reception minus
 // header.wall_time_ns, set when the daemon's publisher wrote it), the jitter
 // |inter-arrival time - nominal period| (nominal period: the topic's sim-time
@@ -24,8 +25,7 @@
 #include <thread>
 
 #include "lauv/dds/endpoint.hpp"
-#include "lauv/dds/message_types.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/rt_tests/child_process.hpp"
 #include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
@@ -53,24 +53,18 @@ struct TopicProbe {
   std::vector<Arrival> arrivals;
 };
 
-template <class T>
 std::unique_ptr<TopicProbe> probe(const dds::Participant& p, const std::string& vehicle,
-                                  const char* name) {
-  auto reader = std::make_shared<dds::Reader<T>>(p, vehicle + "/" + name, dds::StreamKind::kSensor);
+                                  const dds::TopicSpec& spec) {
+  auto reader = std::make_shared<dds::SampleReader>(p, dds::topic_name(spec, vehicle), spec);
   auto t = std::make_unique<TopicProbe>();
-  t->name = name;
+  t->name = spec.name;
   t->handle = reader->handle();
   t->drain = [reader](std::vector<Arrival>& out) {
-    T buf[32];
-    int total = 0;
-    for (int n; (n = reader->take(buf)) > 0;) {
-      const std::int64_t now = realtime_ns();
-      for (int i = 0; i < n; ++i)
-        out.push_back(
-            {now, buf[i].header.wall_time_ns, buf[i].header.sim_time_ns, buf[i].header.seq});
-      total += n;
-    }
-    return total;
+    const std::int64_t now = realtime_ns();
+    const int n = reader->take_each([&](const lauv_msg_Header& h, const void*) {
+      out.push_back({now, h.wall_time_ns, h.sim_time_ns, h.seq});
+    });
+    return n > 0 ? n : 0;
   };
   return t;
 }
@@ -156,15 +150,11 @@ int main(int argc, char** argv) {
   try {
     participant = std::make_unique<dds::Participant>(dc);
     const dds::Participant& p = *participant;
-    topics.push_back(probe<lauv_msg_Imu>(p, "lauv_1", dds::topic::kImu));
-    topics.push_back(probe<lauv_msg_DepthSensor>(p, "lauv_1", dds::topic::kDepth));
-    topics.push_back(probe<lauv_msg_Gps>(p, "lauv_1", dds::topic::kGps));
-    topics.push_back(probe<lauv_msg_LblRange>(p, "lauv_1", dds::topic::kLbl));
-    topics.push_back(probe<lauv_msg_Dvl>(p, "lauv_1", dds::topic::kDvl));
-    topics.push_back(probe<lauv_msg_Altimeter>(p, "lauv_1", dds::topic::kAltimeter));
-    topics.push_back(probe<lauv_msg_ThrusterState>(p, "lauv_1", dds::topic::kThrusterState));
-    topics.push_back(probe<lauv_msg_FinState>(p, "lauv_1", dds::topic::kFinState));
-    topics.push_back(probe<lauv_msg_GroundTruth>(p, "lauv_1", dds::topic::kGroundTruth));
+    // Every stream the daemon publishes per vehicle, from the topic catalogue.
+    for (const dds::TopicSpec& spec : drivers::topic_catalogue()) {
+      if (spec.per_vehicle && spec.direction == dds::Direction::kDaemonPublishes)
+        topics.push_back(probe(p, "lauv_1", spec));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-rt-dds: DDS: %s\n", e.what());
     return 1;

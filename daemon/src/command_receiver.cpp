@@ -6,8 +6,8 @@
 #include <cstring>
 #include <map>
 
-#include "lauv/dds/topics.hpp"
 #include "lauv/drivers/command_check.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 
 namespace lauv::daemon {
 namespace {
@@ -31,10 +31,10 @@ struct CommandReceiver::VehicleReaders {
   VehicleReaders(const dds::Participant& p, const VehicleConfig& v)
       : name(v.name),
         limits{1.0, v.params.fins.max_angle},
-        thruster(p, dds::vehicle_topic(v.name, dds::topic::kThrusterCommand),
+        thruster(p, dds::vehicle_topic(v.name, drivers::topic::kThrusterCommand),
                  dds::StreamKind::kCommand),
-        fins(p, dds::vehicle_topic(v.name, dds::topic::kFinCommand), dds::StreamKind::kCommand),
-        abort(p, dds::vehicle_topic(v.name, dds::topic::kAbort), dds::StreamKind::kLatched) {}
+        fins(p, dds::vehicle_topic(v.name, drivers::topic::kFinCommand), dds::StreamKind::kCommand),
+        abort(p, dds::vehicle_topic(v.name, drivers::topic::kAbort), dds::StreamKind::kLatched) {}
   std::string name;
   drivers::CommandLimits limits;
   dds::Reader<lauv_msg_ThrusterCommand> thruster;
@@ -90,7 +90,7 @@ CommandReceiver::CommandReceiver(const dds::Participant& participant, const Daem
       commands_(commands),
       counters_(counters),
       gate_(gate),
-      acks_(participant, dds::topic::kLockstepAck, dds::StreamKind::kProtocol),
+      acks_(participant, drivers::topic::kLockstepAck, dds::StreamKind::kProtocol),
       waitset_(participant),
       rejections_(std::make_unique<RejectionLog>()) {
   for (const VehicleConfig& v : config.vehicles) {

@@ -19,7 +19,7 @@
 #include "lauv/daemon/simulation.hpp"
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/daemon/trace_writer.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/model/vehicle_file.hpp"
 #include "lauv/platform/systemd_notify.hpp"
 #include "lauv/recording/dds_recorder.hpp"
@@ -36,28 +36,38 @@ constexpr std::size_t kCommandQueue = 1024;
 constexpr std::size_t kOutgoingQueue = 1 << 15;
 constexpr auto kSupervisorPeriod = std::chrono::milliseconds(20);
 
+// Read, override, validate: the command line replaces values of the file
+// and the one validation checks them all, naming the option for its own.
 DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
-  DaemonConfig c = load_daemon_config(o.config);
-  if (o.mode)
+  model::ConfigOrigin origin;
+  DaemonConfig c = read_daemon_config(o.config, origin);
+  if (o.mode) {
     c.mode = *o.mode;
-  if (o.speed)
+    origin.override_key("mode", "--mode");
+  }
+  if (o.speed) {
     c.speed = *o.speed;
-  if (o.duration)
+    origin.override_key("speed", "--speed");
+  }
+  if (o.duration) {
     c.duration = *o.duration;
+    origin.override_key("duration", "--duration");
+  }
   if (o.seed) {
     c.seed = *o.seed;
-    c.world.seed = *o.seed;
+    origin.override_key("seed", "--seed");
   }
-  if (o.scenario)
+  if (o.scenario) {
     c.scenario = *o.scenario;
-  if (o.domain)
-    c.dds.domain = *o.domain;
-  if (c.mode == RunMode::kLockstep && c.dds.enabled && c.lockstep.controllers.empty()) {
-    throw model::ConfigFileError(c.source, 0, "lockstep.controllers",
-                                 "mode lockstep needs the controllers that acknowledge each tick");
+    origin.override_key("scenario", "--scenario");
   }
+  if (o.domain) {
+    c.dds.domain = *o.domain;
+    origin.override_key("dds.domain", "--domain");
+  }
+  validate(c, origin);
   if (!o.record.empty() && !c.dds.enabled) {
-    throw model::ConfigFileError(c.source, 0, "dds.enabled",
+    throw model::ConfigFileError(c.source, origin.line("dds.enabled"), "dds.enabled",
                                  "--record records DDS samples: DDS must be enabled");
   }
   if (!c.scenario.empty())
@@ -309,7 +319,8 @@ std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
   std::vector<std::string> names;
   for (const VehicleConfig& v : c.vehicles)
     names.push_back(v.name);
-  const std::vector<recording::RecordedTopic> topics = recording::catalogue_topics(names);
+  const std::vector<recording::RecordedTopic> topics =
+      recording::catalogue_topics(drivers::topic_catalogue(), names);
   recording::DdsRecorderOptions o;
   o.profile = "lauvsim";
   return std::make_unique<recording::DdsRecorder>(p, topics, path, o);
@@ -331,6 +342,11 @@ int run_daemon(const DaemonOptions& options) {
     std::fprintf(stderr, "lauvsimd: invalid vehicle file: %s\n", e.what());
     return kExitConfig;
   } catch (const model::ConfigFileError& e) {
+    if (e.file() == "command line") {  // a value of an option: the usage's error
+      std::fprintf(stderr, "lauvsimd: invalid option: %s: %s\n", e.key().c_str(),
+                   e.problem().c_str());
+      return kExitUsage;
+    }
     std::fprintf(stderr, "lauvsimd: invalid configuration: %s\n", e.what());
     return kExitConfig;
   }

@@ -2,8 +2,8 @@
 
 #include <pthread.h>
 
-#include "lauv/dds/topics.hpp"
 #include "lauv/drivers/outgoing_sample.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 
 namespace lauv::daemon {
 namespace {
@@ -26,7 +26,7 @@ DdsInterface::DdsInterface(const DaemonConfig& config,
       counters_(std::make_unique<CommandCounters[]>(config.vehicles.size())),
       publisher_(participant_, config, outgoing, counters_.get()),
       receiver_(participant_, config, commands, counters_.get(), gate),
-      telemetry_(participant_, dds::topic::kTelemetry, dds::StreamKind::kLatched) {}
+      telemetry_(participant_, drivers::topic::kTelemetry, dds::StreamKind::kLatched) {}
 
 DdsInterface::~DdsInterface() {
   if (sink_)

@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 
+#include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/platform/clock.hpp"
 #include "lauv/platform/cpu_time.hpp"
 #include "lauv/platform/periodic_timer.hpp"
@@ -41,7 +42,7 @@ bool QueueSink::push(const drivers::OutgoingSample& s) noexcept {
     signal();       // the publisher may be asleep waiting for a mark: let it drain
     sched_yield();  // not real-time: the publisher is draining
   }
-  if (s.stream == drivers::StreamId::kClock)
+  if (s.stream == drivers::stream_id<lauv_msg_SimClock>)
     signal();
   return true;
 }

@@ -13,16 +13,15 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "Daemon configuration (YAML)")->required();
   app.add_option("--mode", mode, "Run mode, overrides the file")
       ->check(CLI::IsMember({"realtime", "fast", "lockstep"}));
+  // Values are checked with the file's by the configuration's rules (daemon_config.hpp).
   auto* speed = app.add_option("--speed", o.speed.emplace(),
-                               "fast mode: times real time (0: as fast as possible)")
-                    ->check(CLI::Range(0.0, 1e6));
+                               "fast mode: times real time (0: as fast as possible)");
   auto* duration =
-      app.add_option("--duration", o.duration.emplace(), "Sim time to run, s (0: until stopped)")
-          ->check(CLI::Range(0.0, 1e9));
+      app.add_option("--duration", o.duration.emplace(), "Sim time to run, s (0: until stopped)");
   auto* seed = app.add_option("--seed", o.seed.emplace(), "Master seed, overrides the file");
   app.add_option("--scenario", scenario, "Scenario file of timed actuator commands");
-  auto* domain = app.add_option("--domain", o.domain.emplace(), "DDS domain id, overrides the file")
-                     ->check(CLI::Range(0, 232));
+  auto* domain =
+      app.add_option("--domain", o.domain.emplace(), "DDS domain id (0..232), overrides the file");
   std::string record;
   app.add_option("--record", record,
                  "Record every published and received DDS sample to this MCAP file");

@@ -48,7 +48,7 @@ platform::RtThread start_loop_thread(const DaemonConfig& config, std::function<v
   tc.prefault_stack = true;
   if (config.mode == RunMode::kRealtime) {
     tc.policy = config.loop.policy;
-    tc.priority = config.loop.priority;
+    tc.priority = config.loop.thread_priority();
   }
   auto started = platform::RtThread::start(tc, body);
   if (started.ok()) {

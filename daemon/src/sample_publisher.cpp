@@ -4,7 +4,8 @@
 
 #include <algorithm>
 
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
+#include "lauv/platform/tick_rate.hpp"
 
 namespace lauv::daemon {
 namespace {
@@ -22,41 +23,31 @@ void sleep_until(platform::MonotonicTime t) {
 
 }  // namespace
 
-struct SamplePublisher::VehicleWriters {
-  VehicleWriters(const dds::Participant& p, const std::string& v, const dds::QosOptions& q)
-      : imu(p, dds::vehicle_topic(v, dds::topic::kImu), dds::StreamKind::kSensor, q),
-        depth(p, dds::vehicle_topic(v, dds::topic::kDepth), dds::StreamKind::kSensor, q),
-        gps(p, dds::vehicle_topic(v, dds::topic::kGps), dds::StreamKind::kSensor, q),
-        lbl(p, dds::vehicle_topic(v, dds::topic::kLbl), dds::StreamKind::kSensor, q),
-        dvl(p, dds::vehicle_topic(v, dds::topic::kDvl), dds::StreamKind::kSensor, q),
-        altimeter(p, dds::vehicle_topic(v, dds::topic::kAltimeter), dds::StreamKind::kSensor, q),
-        thruster(p, dds::vehicle_topic(v, dds::topic::kThrusterState), dds::StreamKind::kSensor, q),
-        fins(p, dds::vehicle_topic(v, dds::topic::kFinState), dds::StreamKind::kSensor, q),
-        truth(p, dds::vehicle_topic(v, dds::topic::kGroundTruth), dds::StreamKind::kSensor, q) {}
-  dds::Writer<lauv_msg_Imu> imu;
-  dds::Writer<lauv_msg_DepthSensor> depth;
-  dds::Writer<lauv_msg_Gps> gps;
-  dds::Writer<lauv_msg_LblRange> lbl;
-  dds::Writer<lauv_msg_Dvl> dvl;
-  dds::Writer<lauv_msg_Altimeter> altimeter;
-  dds::Writer<lauv_msg_ThrusterState> thruster;
-  dds::Writer<lauv_msg_FinState> fins;
-  dds::Writer<lauv_msg_GroundTruth> truth;
-};
-
 SamplePublisher::SamplePublisher(const dds::Participant& participant, const DaemonConfig& config,
                                  platform::SpscQueue<OutgoingSample>& queue,
                                  const CommandCounters* counters)
     : config_(config),
       queue_(queue),
       counters_(counters),
-      clock_(participant, dds::topic::kClock, dds::StreamKind::kLatched),
-      clock_ticks_(ticks_per_sample(config.dds.clock_rate_hz, config.loop.period)),
+      clock_ticks_(platform::ticks_per_event(config.dds.clock_rate_hz, config.loop.period)),
       paced_(config.mode == RunMode::kRealtime) {
   // Lock-step runs are reproducible only if no sample is lost: reliable.
   const dds::QosOptions qos{.reliable_sensors = config.mode == RunMode::kLockstep};
-  for (const VehicleConfig& v : config.vehicles)
-    writers_.push_back(std::make_unique<VehicleWriters>(participant, v.name, qos));
+  for (std::size_t id = 0; id < drivers::kStreamCount; ++id) {
+    const dds::TopicSpec* spec =
+        drivers::find_topic(drivers::stream_name(static_cast<StreamId>(id)));
+    if (spec != nullptr && !spec->per_vehicle)
+      daemon_writers_[id] = dds::SampleWriter(participant, spec->name, *spec);
+  }
+  for (const VehicleConfig& v : config.vehicles) {
+    auto& w = vehicle_writers_.emplace_back(std::make_unique<StreamWriters>());
+    for (std::size_t id = 0; id < drivers::kStreamCount; ++id) {
+      const dds::TopicSpec* spec =
+          drivers::find_topic(drivers::stream_name(static_cast<StreamId>(id)));
+      if (spec != nullptr && spec->per_vehicle)
+        (*w)[id] = dds::SampleWriter(participant, dds::topic_name(*spec, v.name), *spec, qos);
+    }
+  }
   heap_.reserve(4096);
 }
 
@@ -83,47 +74,26 @@ void SamplePublisher::release_until(std::int64_t sim_ns) {
 }
 
 void SamplePublisher::write(OutgoingSample& s) {
-  if (s.vehicle < 0 || static_cast<std::size_t>(s.vehicle) >= writers_.size())
+  if (s.vehicle < 0 || static_cast<std::size_t>(s.vehicle) >= vehicle_writers_.size() ||
+      s.stream >= drivers::kStreamCount)
     return;
-  VehicleWriters& w = *writers_[static_cast<std::size_t>(s.vehicle)];
+  dds::SampleWriter& w = (*vehicle_writers_[static_cast<std::size_t>(s.vehicle)])[s.stream];
+  if (!w)
+    return;
+  // The command counts are the receiver's (the DDS thread's): the actuator
+  // drivers' feedback carries them as they are when it is published.
   const CommandCounters& c = counters_[s.vehicle];
-  bool ok = true;
-  switch (s.stream) {
-    case StreamId::kImu:
-      ok = w.imu.write(s.msg.imu);
-      break;
-    case StreamId::kDepth:
-      ok = w.depth.write(s.msg.depth);
-      break;
-    case StreamId::kGps:
-      ok = w.gps.write(s.msg.gps);
-      break;
-    case StreamId::kLbl:
-      ok = w.lbl.write(s.msg.lbl);
-      break;
-    case StreamId::kDvl:
-      ok = w.dvl.write(s.msg.dvl);
-      break;
-    case StreamId::kAltimeter:
-      ok = w.altimeter.write(s.msg.altimeter);
-      break;
-    case StreamId::kThrusterState:
-      s.msg.thruster.accepted = c.thruster_accepted.load(std::memory_order_relaxed);
-      s.msg.thruster.rejected = c.thruster_rejected.load(std::memory_order_relaxed);
-      ok = w.thruster.write(s.msg.thruster);
-      break;
-    case StreamId::kFinState:
-      s.msg.fins.accepted = c.fin_accepted.load(std::memory_order_relaxed);
-      s.msg.fins.rejected = c.fin_rejected.load(std::memory_order_relaxed);
-      ok = w.fins.write(s.msg.fins);
-      break;
-    case StreamId::kGroundTruth:
-      ok = w.truth.write(s.msg.truth);
-      break;
-    case StreamId::kClock:
-      return;
+  if (s.stream == drivers::stream_id<lauv_msg_ThrusterState>) {
+    auto& m = s.as<lauv_msg_ThrusterState>();
+    m.accepted = c.thruster_accepted.load(std::memory_order_relaxed);
+    m.rejected = c.thruster_rejected.load(std::memory_order_relaxed);
+  } else if (s.stream == drivers::stream_id<lauv_msg_FinState>) {
+    auto& m = s.as<lauv_msg_FinState>();
+    m.accepted = c.fin_accepted.load(std::memory_order_relaxed);
+    m.rejected = c.fin_rejected.load(std::memory_order_relaxed);
   }
-  ++stats_.written[static_cast<std::size_t>(s.stream)];
+  const bool ok = w.write(s.payload);
+  ++stats_.written[s.stream];
   stats_.write_errors += ok ? 0 : 1;
 }
 
@@ -131,13 +101,14 @@ void SamplePublisher::on_clock_mark(const OutgoingSample& mark, platform::Monoto
   horizon_ns_ = mark.release_ns;
   horizon_wall_ = now;
   release_until(horizon_ns_);  // everything due by this tick, before its clock
-  lauv_msg_SimClock clock = mark.msg.clock;
-  if (config_.mode == RunMode::kLockstep || clock.tick % clock_ticks_ == 0) {
-    const bool ok = clock_.write(clock);
-    ++stats_.written[static_cast<std::size_t>(StreamId::kClock)];
+  OutgoingSample clock = mark;
+  const std::int64_t tick = clock.as<lauv_msg_SimClock>().tick;
+  if (config_.mode == RunMode::kLockstep || tick % clock_ticks_ == 0) {
+    const bool ok = daemon_writers_[clock.stream].write(clock.payload);
+    ++stats_.written[clock.stream];
     stats_.write_errors += ok ? 0 : 1;
   }
-  last_clock_tick_.store(clock.tick, std::memory_order_release);
+  last_clock_tick_.store(tick, std::memory_order_release);
 }
 
 void SamplePublisher::run(const std::atomic<bool>& finished,
@@ -150,7 +121,7 @@ void SamplePublisher::run(const std::atomic<bool>& finished,
     bool any = false;
     while (queue_.try_pop(s)) {
       any = true;
-      if (s.stream == StreamId::kClock) {
+      if (s.stream == drivers::stream_id<lauv_msg_SimClock>) {
         on_clock_mark(s, platform::MonotonicClock::now());
         continue;
       }

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lauv/model/yaml_reader.hpp"
+#include "lauv/model/config_reader.hpp"
+#include "lauv/model/config_validator.hpp"
 
 namespace lauv::daemon {
 
@@ -12,55 +13,71 @@ Scenario::Scenario(std::vector<ActuatorCommandEvent> events) : events_(std::move
                    [](const auto& a, const auto& b) { return a.sim_time_ns < b.sim_time_ns; });
 }
 
-Scenario Scenario::parse(const std::string& yaml, const std::string& source,
-                         const std::vector<VehicleConfig>& vehicles) {
-  using model::YamlSection;
-  const YamlSection top = YamlSection::parse(yaml, source, {"commands"});
+namespace {
+
+// The file's commands as events: each vehicle by its index, each fin within
+// that vehicle's servo limit (what the file alone cannot know).
+std::vector<ActuatorCommandEvent> events_of(const ScenarioFile& file,
+                                            const model::ConfigOrigin& origin,
+                                            const std::vector<VehicleConfig>& vehicles) {
   std::vector<ActuatorCommandEvent> events;
-  for (const YamlSection& c :
-       top.sections("commands", {"t", "vehicle"}, {"thruster", "fins", "fins_deg"}, 0)) {
-    ActuatorCommandEvent e;
-    const double t = c.number("t");
-    if (t < 0 || t > 1e7)
-      c.fail("t", "must be 0..1e7 s of sim time");
-    e.sim_time_ns = std::llround(t * 1e9);
-    const std::string name = c.text("vehicle");
+  for (std::size_t i = 0; i < file.commands.size(); ++i) {
+    const ScenarioCommand& c = file.commands[i];
+    const std::string entry = "commands[" + std::to_string(i) + "]";
+    auto fail = [&](const std::string& key, const std::string& problem) {
+      throw model::ConfigFileError(origin.file, origin.line(entry + "." + key), entry + "." + key,
+                                   problem);
+    };
     const auto it = std::find_if(vehicles.begin(), vehicles.end(),
-                                 [&](const VehicleConfig& v) { return v.name == name; });
+                                 [&](const VehicleConfig& v) { return v.name == c.vehicle; });
     if (it == vehicles.end())
-      c.fail("vehicle", "no vehicle named '" + name + "' in the configuration");
+      fail("vehicle", "no vehicle named '" + c.vehicle + "' in the configuration");
+    ActuatorCommandEvent e;
+    e.sim_time_ns = std::llround(c.t * 1e9);
     e.vehicle = static_cast<int>(it - vehicles.begin());
-    if (c.has("thruster")) {
+    if (c.thruster) {
       e.has_thruster = true;
-      e.thruster = c.number("thruster");
-      if (std::abs(e.thruster) > 1.0)
-        c.fail("thruster", "must be in [-1, 1]");
+      e.thruster = *c.thruster;
     }
-    if (c.has("fins") && c.has("fins_deg"))
-      c.fail("fins_deg", "give fins or fins_deg, not both");
-    if (c.has("fins") || c.has("fins_deg")) {
-      const char* key = c.has("fins") ? "fins" : "fins_deg";
-      const double scale = c.has("fins") ? 1.0 : M_PI / 180.0;
-      const std::vector<double> f = c.numbers(key, model::kFinCount);
-      for (int i = 0; i < model::kFinCount; ++i) {
-        e.fins[i] = f[static_cast<std::size_t>(i)] * scale;
-        if (std::abs(e.fins[i]) > it->params.fins.max_angle + 1e-12) {
-          c.fail(key, "fin " + std::to_string(i) + " is beyond the servo limit of ±" +
-                          std::to_string(it->params.fins.max_angle * 180.0 / M_PI) + "°");
+    if (!c.fins.empty()) {
+      const std::string key = origin.line(entry + ".fins") != 0 ? "fins" : "fins_deg";
+      for (int k = 0; k < model::kFinCount; ++k) {
+        e.fins[k] = c.fins[static_cast<std::size_t>(k)];
+        if (std::abs(e.fins[k]) > it->params.fins.max_angle + 1e-12) {
+          fail(key, "fin " + std::to_string(k) + " is beyond the servo limit of ±" +
+                        std::to_string(it->params.fins.max_angle * 180.0 / M_PI) + "°");
         }
       }
       e.has_fins = true;
     }
-    if (!e.has_thruster && !e.has_fins)
-      c.fail("t", "a command needs thruster, fins or fins_deg");
     events.push_back(e);
   }
-  return Scenario(std::move(events));
+  return events;
+}
+
+Scenario from(const ScenarioFile& file, const model::ConfigOrigin& origin,
+              const std::vector<VehicleConfig>& vehicles) {
+  model::ConfigValidator::validate(file, origin);
+  return Scenario(events_of(file, origin, vehicles));
+}
+
+}  // namespace
+
+Scenario Scenario::parse(const std::string& yaml, const std::string& source,
+                         const std::vector<VehicleConfig>& vehicles) {
+  model::ConfigOrigin origin;
+  origin.file = source;
+  ScenarioFile file;
+  model::ConfigReader::read(yaml, file, origin);
+  return from(file, origin, vehicles);
 }
 
 Scenario Scenario::load(const std::filesystem::path& path,
                         const std::vector<VehicleConfig>& vehicles) {
-  return parse(model::read_config_file(path, "scenario file"), path.string(), vehicles);
+  model::ConfigOrigin origin;
+  ScenarioFile file;
+  model::ConfigReader::read_file(path, "scenario file", file, origin);
+  return from(file, origin, vehicles);
 }
 
 std::span<const ActuatorCommandEvent> ScenarioPlayer::due(std::int64_t sim_time_ns) {

@@ -2,6 +2,9 @@
 
 #include <cstdio>
 
+#include "lauv/drivers/device_catalogue.hpp"
+#include "lauv/platform/tick_rate.hpp"
+
 namespace lauv::daemon {
 
 std::string StateHash::hex() const {
@@ -33,9 +36,9 @@ lauv_msg_RunModeKind mode_kind(RunMode m) {
 
 Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
     : period_ns_(config.loop.period.count()),
-      truth_ticks_(ticks_per_sample(config.dds.truth_rate_hz, config.loop.period)),
+      truth_ticks_(platform::ticks_per_event(config.dds.truth_rate_hz, config.loop.period)),
       mode_(mode_kind(config.mode)),
-      world_(config.world),
+      world_(world_config(config)),
       scenario_(scenario) {
   names_.reserve(config.vehicles.size());
   sensors_.reserve(config.vehicles.size());
@@ -43,17 +46,17 @@ Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
   failsafes_.reserve(config.vehicles.size());
   for (const VehicleConfig& v : config.vehicles) {
     names_.push_back(v.name);
-    actuators_.emplace_back(v.actuators, static_cast<int>(actuators_.size()),
-                            names_.back().c_str());
+    actuators_.emplace_back(actuator_config(v, config.loop.period),
+                            static_cast<int>(actuators_.size()), names_.back().c_str());
     sensors_.emplace_back(v.devices, static_cast<int>(sensors_.size()), v.name, v.origin,
                           config.seed, config.loop.period);
-    const model::VehicleId id = world_.add_vehicle(v.name, v.params, v.initial);
+    const model::VehicleId id = world_.add_vehicle(v.name, v.params, v.initial.state());
     model::ActuatorState a;
-    a.rpm = v.initial_rpm;
+    a.rpm = v.initial.rpm;
     world_.set_actuator_state(id, a);
     if (v.params.thruster.max_rpm > 0) {
       model::ActuatorCommand c;
-      c.thruster = v.initial_rpm / v.params.thruster.max_rpm;  // keep the initial rpm
+      c.thruster = v.initial.rpm / v.params.thruster.max_rpm;  // keep the initial rpm
       world_.set_command(id, c);
     }
   }
@@ -124,10 +127,10 @@ void Simulation::sample(drivers::SampleSink& sink) {
         actuators_[i].sample(tick, t, world_.actuator_state(v), world_.command(v), sink);
     if (tick % truth_ticks_ == 0) {
       drivers::OutgoingSample s;
-      s.stream = drivers::StreamId::kGroundTruth;
+      s.stream = drivers::stream_id<lauv_msg_GroundTruth>;
       s.vehicle = v;
       s.release_ns = t;
-      lauv_msg_GroundTruth& m = s.msg.truth;
+      auto& m = s.as<lauv_msg_GroundTruth>();
       drivers::fill_header(m.header, names_[i].c_str(), t);
       const TruthSample truth_now = truth(v);
       for (int k = 0; k < 3; ++k) {
@@ -148,9 +151,9 @@ void Simulation::sample(drivers::SampleSink& sink) {
 
 void Simulation::mark_clock(drivers::SampleSink& sink) {
   drivers::OutgoingSample s;
-  s.stream = drivers::StreamId::kClock;
+  s.stream = drivers::stream_id<lauv_msg_SimClock>;
   s.release_ns = sim_time_ns();
-  lauv_msg_SimClock& m = s.msg.clock;
+  auto& m = s.as<lauv_msg_SimClock>();
   drivers::fill_header(m.header, "", sim_time_ns());
   m.tick = world_.tick();
   m.period_ns = period_ns_;

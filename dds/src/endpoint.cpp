@@ -25,6 +25,36 @@ Entity& Entity::operator=(Entity&& o) noexcept {
   return *this;
 }
 
+SampleWriter::SampleWriter(const Participant& p, const std::string& topic, const TopicSpec& spec,
+                           const QosOptions& options)
+    : topic_(check(dds_create_topic(p.handle(), spec.descriptor, topic.c_str(), nullptr, nullptr),
+                   ("create topic " + topic).c_str())),
+      name_(topic) {
+  const Qos qos = make_qos(spec.kind, options);
+  writer_ = Entity(check(dds_create_writer(p.handle(), topic_.handle(), qos.get(), nullptr),
+                         ("create writer " + topic).c_str()));
+}
+
+ReaderEntities open_reader(const Participant& p, const std::string& topic, const TopicSpec& spec,
+                           const QosOptions& options) {
+  ReaderEntities e;
+  e.topic =
+      Entity(check(dds_create_topic(p.handle(), spec.descriptor, topic.c_str(), nullptr, nullptr),
+                   ("create topic " + topic).c_str()));
+  const Qos qos = make_qos(spec.kind, options);
+  e.reader = Entity(check(dds_create_reader(p.handle(), e.topic.handle(), qos.get(), nullptr),
+                          ("create reader " + topic).c_str()));
+  return e;
+}
+
+SampleReader::SampleReader(const Participant& p, const std::string& topic, const TopicSpec& spec,
+                           const QosOptions& options)
+    : name_(topic) {
+  ReaderEntities e = open_reader(p, topic, spec, options);
+  topic_ = std::move(e.topic);
+  reader_ = std::move(e.reader);
+}
+
 WaitSet::WaitSet(const Participant& p)
     : waitset_(check(dds_create_waitset(p.handle()), "create a waitset")),
       guard_(check(dds_create_guardcondition(p.handle()), "create a guard condition")) {

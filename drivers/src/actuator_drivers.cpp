@@ -1,5 +1,7 @@
 #include "lauv/drivers/actuator_drivers.hpp"
 
+#include "lauv/drivers/device_catalogue.hpp"
+
 namespace lauv::drivers {
 
 ActuatorDrivers::ActuatorDrivers(const ActuatorDriverConfig& config, int vehicle,
@@ -58,10 +60,10 @@ int ActuatorDrivers::sample(std::int64_t tick, std::int64_t sim_time_ns,
   int refused = 0;
   if (config_.thruster_feedback_ticks > 0 && tick % config_.thruster_feedback_ticks == 0) {
     OutgoingSample s;
-    s.stream = StreamId::kThrusterState;
+    s.stream = stream_id<lauv_msg_ThrusterState>;
     s.vehicle = vehicle_;
     s.release_ns = sim_time_ns;
-    lauv_msg_ThrusterState& m = s.msg.thruster;
+    auto& m = s.as<lauv_msg_ThrusterState>();
     fill_header(m.header, name_, sim_time_ns);
     m.mode = thruster_.mode;
     m.command = command.thruster;
@@ -72,10 +74,10 @@ int ActuatorDrivers::sample(std::int64_t tick, std::int64_t sim_time_ns,
   }
   if (config_.fin_feedback_ticks > 0 && tick % config_.fin_feedback_ticks == 0) {
     OutgoingSample s;
-    s.stream = StreamId::kFinState;
+    s.stream = stream_id<lauv_msg_FinState>;
     s.vehicle = vehicle_;
     s.release_ns = sim_time_ns;
-    lauv_msg_FinState& m = s.msg.fins;
+    auto& m = s.as<lauv_msg_FinState>();
     fill_header(m.header, name_, sim_time_ns);
     m.mode = fins_.mode;
     for (int i = 0; i < 4; ++i) {

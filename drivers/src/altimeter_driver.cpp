@@ -6,11 +6,11 @@
 namespace lauv::drivers {
 
 AltimeterDriver::AltimeterDriver(const AltimeterProfile& profile, const SensorSetup& setup)
-    : SampledSensor("altimeter", StreamId::kAltimeter, profile.timing, setup), profile_(profile) {
+    : SensorOf(profile.timing, setup), profile_(profile) {
   altitude_ = NoiseChannel(profile.altitude, interval_s(), noise_);
 }
 
-std::int64_t AltimeterDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+std::int64_t AltimeterDriver::measure(const SensorContext& ctx, lauv_msg_Altimeter& m) noexcept {
   const double altitude = ctx.environment->altitude(ctx.state->position.z());
   // cos φ cos θ: the NED down component of the body z axis (the beam).
   const double down = ctx.state->attitude.toRotationMatrix()(2, 2);
@@ -19,7 +19,6 @@ std::int64_t AltimeterDriver::measure(const SensorContext& ctx, OutgoingSample& 
                      beam <= profile_.max_range_m;
   const double h = altitude_.apply(valid ? altitude : 0.0, noise_);
 
-  lauv_msg_Altimeter& m = out.msg.altimeter;
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
   m.valid = valid;
   m.altitude = valid ? h : 0.0;

@@ -5,11 +5,11 @@
 namespace lauv::drivers {
 
 DepthDriver::DepthDriver(const DepthProfile& profile, const SensorSetup& setup)
-    : SampledSensor("depth", StreamId::kDepth, profile.timing, setup), profile_(profile) {
+    : SensorOf(profile.timing, setup), profile_(profile) {
   pressure_ = NoiseChannel(profile.pressure, interval_s(), noise_);
 }
 
-std::int64_t DepthDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+std::int64_t DepthDriver::measure(const SensorContext& ctx, lauv_msg_DepthSensor& m) noexcept {
   const double rho = ctx.params->water_density;
   const double g = ctx.params->gravity;
   const double p_atm = profile_.atmospheric_pressure_pa;
@@ -18,7 +18,6 @@ std::int64_t DepthDriver::measure(const SensorContext& ctx, OutgoingSample& out)
   const double rho_driver =
       profile_.driver_water_density > 0.0 ? profile_.driver_water_density : rho;
 
-  lauv_msg_DepthSensor& m = out.msg.depth;
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
   m.pressure = p;
   m.depth = (p - p_atm) / (rho_driver * g);

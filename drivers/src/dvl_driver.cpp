@@ -5,14 +5,14 @@
 namespace lauv::drivers {
 
 DvlDriver::DvlDriver(const DvlProfile& profile, const SensorSetup& setup)
-    : SampledSensor("dvl", StreamId::kDvl, profile.timing, setup), profile_(profile) {
+    : SensorOf(profile.timing, setup), profile_(profile) {
   const double dt = interval_s();
   for (auto& c : velocity_)
     c = NoiseChannel(profile.velocity, dt, noise_);
   altitude_ = NoiseChannel(profile.altitude, dt, noise_);
 }
 
-std::int64_t DvlDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+std::int64_t DvlDriver::measure(const SensorContext& ctx, lauv_msg_Dvl& m) noexcept {
   const double altitude = ctx.environment->altitude(ctx.state->position.z());
   const bool lock = std::isfinite(altitude) && altitude >= profile_.min_altitude_m &&
                     altitude <= profile_.max_altitude_m;
@@ -21,7 +21,6 @@ std::int64_t DvlDriver::measure(const SensorContext& ctx, OutgoingSample& out) n
     v[i] = velocity_[static_cast<std::size_t>(i)].apply(ctx.state->nu[i], noise_);
   const double h = altitude_.apply(lock ? altitude : 0.0, noise_);
 
-  lauv_msg_Dvl& m = out.msg.dvl;
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
   m.bottom_lock = lock;
   if (lock) {

@@ -7,11 +7,10 @@
 
 namespace lauv::drivers {
 
-GpsDriver::GpsDriver(const GpsProfile& profile, const GeodeticOrigin& origin,
-                     const SensorSetup& setup)
-    : SampledSensor("gps", StreamId::kGps, profile.timing, setup),
+GpsDriver::GpsDriver(const GpsProfile& profile, const SensorSetup& setup)
+    : SensorOf(profile.timing, setup),
       profile_(profile),
-      plane_(origin),
+      plane_(setup.origin),
       ttff_ns_(std::llround(profile.time_to_first_fix_s * 1e9)) {
   const double dt = interval_s();
   north_ = NoiseChannel(profile.horizontal, dt, noise_);
@@ -34,7 +33,7 @@ void GpsDriver::observe(const SensorContext& ctx) noexcept {
     surfaced_since_ns_ = ctx.sim_time_ns;
 }
 
-std::int64_t GpsDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+std::int64_t GpsDriver::measure(const SensorContext& ctx, lauv_msg_Gps& m) noexcept {
   const model::Vector3 antenna = antenna_ned(ctx);
   const model::Vector3 v_ned = ctx.state->attitude * model::Vector3(ctx.state->nu.head<3>());
   // Every channel draws on every sample, fix or not, so the stream does not
@@ -44,7 +43,6 @@ std::int64_t GpsDriver::measure(const SensorContext& ctx, OutgoingSample& out) n
   const double sog = speed_.apply(std::hypot(v_ned.x(), v_ned.y()), noise_);
   const double cog = course_.apply(std::atan2(v_ned.y(), v_ned.x()), noise_);
 
-  lauv_msg_Gps& m = out.msg.gps;
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
   const bool fix = surfaced_since_ns_ >= 0 && ctx.sim_time_ns - surfaced_since_ns_ >= ttff_ns_;
   m.valid = fix;

@@ -5,7 +5,7 @@
 namespace lauv::drivers {
 
 ImuDriver::ImuDriver(const ImuProfile& profile, const SensorSetup& setup)
-    : SampledSensor("imu", StreamId::kImu, profile.timing, setup) {
+    : SensorOf(profile.timing, setup) {
   const double dt = interval_s();
   for (auto& c : gyro_)
     c = NoiseChannel(profile.gyro, dt, noise_);
@@ -17,7 +17,7 @@ ImuDriver::ImuDriver(const ImuProfile& profile, const SensorSetup& setup)
   heading_ = NoiseChannel(profile.heading, dt, noise_);
 }
 
-std::int64_t ImuDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+std::int64_t ImuDriver::measure(const SensorContext& ctx, lauv_msg_Imu& m) noexcept {
   const model::VehicleState& s = *ctx.state;
   const model::Vector3 v = s.nu.head<3>();
   const model::Vector3 w = s.nu.tail<3>();
@@ -30,7 +30,6 @@ std::int64_t ImuDriver::measure(const SensorContext& ctx, OutgoingSample& out) n
   const model::Vector3 f = a - g_body;
   const model::Vector3 euler = model::euler_from_quaternion(s.attitude);
 
-  lauv_msg_Imu& m = out.msg.imu;
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
   for (int i = 0; i < 3; ++i) {
     m.angular_velocity[i] = gyro_[static_cast<std::size_t>(i)].apply(w[i], noise_);

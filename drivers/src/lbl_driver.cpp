@@ -5,15 +5,23 @@
 
 namespace lauv::drivers {
 
+std::string duplicate_beacon_problem(const std::vector<LblBeacon>& beacons, std::size_t i) {
+  for (std::size_t j = 0; j < i && i < beacons.size(); ++j) {
+    if (beacons[j].id == beacons[i].id)
+      return "beacon id " + std::to_string(beacons[i].id) + " is given twice";
+  }
+  return "";
+}
+
 LblDriver::LblDriver(const LblProfile& profile, const SensorSetup& setup)
-    : SampledSensor("lbl", StreamId::kLbl, profile.timing, setup), profile_(profile) {
+    : SensorOf(profile.timing, setup), profile_(profile) {
   if (profile_.beacons.empty())
     throw std::invalid_argument("LblDriver: no beacons");
   range_ = NoiseChannel(profile.range, interval_s() * static_cast<double>(profile_.beacons.size()),
                         noise_);
 }
 
-std::int64_t LblDriver::measure(const SensorContext& ctx, OutgoingSample& out) noexcept {
+std::int64_t LblDriver::measure(const SensorContext& ctx, lauv_msg_LblRange& m) noexcept {
   const LblBeacon& beacon = profile_.beacons[next_];
   next_ = (next_ + 1) % profile_.beacons.size();
   const double c = profile_.sound_speed;
@@ -27,7 +35,6 @@ std::int64_t LblDriver::measure(const SensorContext& ctx, OutgoingSample& out) n
       (reply ? 2.0 * r / c : 2.0 * profile_.max_range_m / c) + profile_.turnaround_s;
   const std::int64_t arrival_ns = ctx.sim_time_ns + std::llround(wait_s * 1e9);
 
-  lauv_msg_LblRange& m = out.msg.lbl;
   fill_header(m.header, ctx.vehicle_name, arrival_ns);
   m.valid = reply;
   m.beacon_id = beacon.id;

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "lauv/model/yaml_reader.hpp"
+#include "lauv/platform/tick_rate.hpp"
 
 namespace lauv::drivers {
 namespace {
@@ -32,10 +33,10 @@ std::vector<std::string_view> fields_of(std::string_view line) {
 
 }  // namespace
 
-LatencyHistogram load_latency_histogram(const std::filesystem::path& path) {
+LatencyDistribution load_latency_distribution(const std::filesystem::path& path) {
   const std::string file = path.string();
   const std::string text = model::read_config_file(path, "latency histogram");
-  LatencyHistogram h;
+  LatencyDistribution h;
   std::uint64_t total = 0;
   int line_no = 0;
   std::istringstream in(text);
@@ -83,33 +84,40 @@ LatencyHistogram load_latency_histogram(const std::filesystem::path& path) {
   return h;
 }
 
-std::int64_t ticks_per_sample(double rate_hz, std::int64_t tick_period_ns,
-                              const ConfigLocation& where) {
-  const double tick_s = static_cast<double>(tick_period_ns) * 1e-9;
-  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
-    throw ConfigFileError(where.file, where.line, where.key, "the rate must be > 0 Hz");
+LatencyDistribution read_latency_distribution(const std::filesystem::path& path,
+                                              model::ConfigOrigin& origin) {
+  origin.file = path.string();
+  return load_latency_distribution(path);
+}
+
+const char* to_string(JitterKind k) noexcept {
+  switch (k) {
+    case JitterKind::kNone:
+      return "none";
+    case JitterKind::kNormal:
+      return "normal";
+    case JitterKind::kUniform:
+      return "uniform";
+    case JitterKind::kExponential:
+      return "exponential";
+    case JitterKind::kHistogram:
+      return "histogram";
   }
-  const double ticks = 1.0 / (rate_hz * tick_s);
-  const double whole = std::round(ticks);
-  std::ostringstream problem;
-  problem << rate_hz << " Hz is ";
-  if (whole < 1.0) {
-    problem << "faster than the loop (" << 1.0 / tick_s << " Hz)";
-    throw ConfigFileError(where.file, where.line, where.key, problem.str());
-  }
-  if (std::abs(ticks - whole) > 1e-9 * whole || whole > 1e12) {
-    problem << "not a whole number of " << tick_s * 1e3 << " ms ticks (" << ticks
-            << " ticks); use a rate that divides " << 1.0 / tick_s << " Hz, e.g. "
-            << 1.0 / (tick_s * std::max(1.0, std::floor(ticks))) << " Hz";
-    throw ConfigFileError(where.file, where.line, where.key, problem.str());
-  }
-  return static_cast<std::int64_t>(whole);
+  return "?";
+}
+
+std::string phase_problem(double rate_hz, std::int64_t phase_ticks, std::int64_t tick_ns) {
+  const platform::TickRate r = platform::tick_rate(rate_hz, platform::Duration{tick_ns});
+  if (!r.ok() || (phase_ticks >= 0 && phase_ticks < r.ticks))
+    return "";  // a bad rate is reported at the rate
+  return "must be in [0, " + std::to_string(r.ticks) + ") (the ticks between two samples), got " +
+         std::to_string(phase_ticks);
 }
 
 TimingModel::TimingModel(const TimingProfile& profile, std::int64_t tick_period_ns)
     : profile_(profile),
       tick_period_ns_(tick_period_ns),
-      period_ticks_(ticks_per_sample(profile.rate_hz, tick_period_ns, profile.rate_location)),
+      period_ticks_(platform::ticks_per_event(profile.rate_hz, platform::Duration{tick_period_ns})),
       last_release_ns_(std::numeric_limits<std::int64_t>::min()) {}
 
 double TimingModel::rate_hz() const noexcept {

@@ -8,19 +8,13 @@ VehicleSensors::VehicleSensors(const DeviceProfile& profile, int vehicle_index,
                                std::string vehicle_name, const GeodeticOrigin& origin,
                                std::uint64_t master_seed, platform::Duration tick_period)
     : vehicle_index_(vehicle_index), vehicle_name_(std::move(vehicle_name)) {
-  const SensorSetup setup{vehicle_name_, master_seed, tick_period.count()};
-  if (profile.imu)
-    drivers_.push_back(std::make_unique<ImuDriver>(*profile.imu, setup));
-  if (profile.depth)
-    drivers_.push_back(std::make_unique<DepthDriver>(*profile.depth, setup));
-  if (profile.gps)
-    drivers_.push_back(std::make_unique<GpsDriver>(*profile.gps, origin, setup));
-  if (profile.lbl)
-    drivers_.push_back(std::make_unique<LblDriver>(*profile.lbl, setup));
-  if (profile.dvl)
-    drivers_.push_back(std::make_unique<DvlDriver>(*profile.dvl, setup));
-  if (profile.altimeter)
-    drivers_.push_back(std::make_unique<AltimeterDriver>(*profile.altimeter, setup));
+  for_each_type(Devices{}, [&]<class D>(std::type_identity<D>) {
+    const auto& p = profile.sensor<D>();
+    if (!p)
+      return;
+    drivers_.push_back(std::make_unique<typename D::Driver>(
+        *p, sensor_setup<D>(vehicle_name_, master_seed, tick_period.count(), origin)));
+  });
 }
 
 int VehicleSensors::sample(const SensorContext& ctx, SampleSink& sink) noexcept {

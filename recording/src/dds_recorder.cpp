@@ -44,9 +44,10 @@ std::string library_name(const std::string& configured) {
 
 }  // namespace
 
-std::vector<RecordedTopic> catalogue_topics(std::span<const std::string> vehicles) {
+std::vector<RecordedTopic> catalogue_topics(std::span<const dds::TopicSpec> catalogue,
+                                            std::span<const std::string> vehicles) {
   std::vector<RecordedTopic> out;
-  for (const dds::TopicSpec& spec : dds::topic_catalogue()) {
+  for (const dds::TopicSpec& spec : catalogue) {
     if (!spec.per_vehicle) {
       out.push_back({spec.name, &spec});
       continue;

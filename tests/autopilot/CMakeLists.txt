@@ -7,7 +7,7 @@ lauv_add_test(autopilot_estimator_test SOURCES estimator_test.cpp LIBS lauv::aut
 lauv_add_test(autopilot_sequencing_test SOURCES autopilot_test.cpp LIBS lauv::autopilot)
 lauv_add_test(autopilot_closed_loop_test SOURCES closed_loop_test.cpp LIBS lauv::autopilot)
 lauv_add_test(autopilot_process_test SOURCES autopilot_process_test.cpp
-  LIBS lauv::autopilot lauv::dds nlohmann_json::nlohmann_json)
+  LIBS lauv::autopilot lauv::topics nlohmann_json::nlohmann_json)
 target_compile_definitions(autopilot_process_test PRIVATE
   LAUVSIM_AUTOPILOT_EXE="$<TARGET_FILE:lauvsim-autopilot>")
 add_dependencies(autopilot_process_test lauvsim-autopilot)

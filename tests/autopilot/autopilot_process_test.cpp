@@ -24,7 +24,7 @@
 
 #include "closed_loop_harness.hpp"
 #include "lauv/dds/endpoint.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 
 extern char** environ;
 
@@ -121,13 +121,13 @@ LockstepRun run_lockstep(std::uint32_t domain, const fs::path& dir) {
   dds::Participant p(dc);
   const dds::QosOptions q{.reliable_sensors = true};
   using K = dds::StreamKind;
-  dds::Writer<lauv_msg_SimClock> clock(p, dds::topic::kClock, K::kLatched);
+  dds::Writer<lauv_msg_SimClock> clock(p, drivers::topic::kClock, K::kLatched);
   dds::Writer<lauv_msg_Imu> imu(p, "lauv_1/imu", K::kSensor, q);
   dds::Writer<lauv_msg_DepthSensor> depth(p, "lauv_1/depth", K::kSensor, q);
   dds::Writer<lauv_msg_ThrusterState> thr_state(p, "lauv_1/thruster/state", K::kSensor, q);
   dds::Reader<lauv_msg_ThrusterCommand> thr_cmd(p, "lauv_1/thruster/command", K::kCommand);
   dds::Reader<lauv_msg_FinCommand> fin_cmd(p, "lauv_1/fins/command", K::kCommand);
-  dds::Reader<lauv_msg_LockstepAck> acks(p, dds::topic::kLockstepAck, K::kProtocol);
+  dds::Reader<lauv_msg_LockstepAck> acks(p, drivers::topic::kLockstepAck, K::kProtocol);
 
   const model::VehicleParams params =
       model::load_vehicle_file(std::string(LAUV_SOURCE_DIR) + "/config/vehicles/lauv.yaml");

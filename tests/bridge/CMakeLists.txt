@@ -1,7 +1,7 @@
 # lauvsim-bridge between real processes: lauvsimd on a vehicle domain, the
 # bridge to a shore domain, the test reading and writing on both.
 lauv_add_test(lauvsim_bridge_test SOURCES lauvsim_bridge_test.cpp
-  LIBS lauv::dds nlohmann_json::nlohmann_json)
+  LIBS lauv::topics nlohmann_json::nlohmann_json)
 target_compile_definitions(lauvsim_bridge_test PRIVATE
   LAUVSIMD_EXE="$<TARGET_FILE:lauvsimd>" BRIDGE_EXE="$<TARGET_FILE:lauvsim-bridge>")
 add_dependencies(lauvsim_bridge_test lauvsimd lauvsim-bridge)

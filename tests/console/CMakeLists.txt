@@ -4,7 +4,7 @@
 lauv_add_test(console_view_test SOURCES console_view_test.cpp LIBS lauv::console_view)
 
 foreach(t console_lines_test console_tmux_test)
-  lauv_add_test(${t} SOURCES ${t}.cpp LIBS lauv::dds)
+  lauv_add_test(${t} SOURCES ${t}.cpp LIBS lauv::topics)
   target_compile_definitions(${t} PRIVATE LAUVSIMD_EXE="$<TARGET_FILE:lauvsimd>"
     BRIDGE_EXE="$<TARGET_FILE:lauvsim-bridge>" CONSOLE_EXE="$<TARGET_FILE:lauvsim-console>")
   add_dependencies(${t} lauvsimd lauvsim-bridge lauvsim-console)

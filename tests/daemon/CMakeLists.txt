@@ -30,7 +30,7 @@ lauv_add_lauvsimd_test(lauvsimd_realtime_refusal_test SOURCES lauvsimd_realtime_
 # Over loopback DDS, from the test process: topics, noise, validity, failsafe,
 # rejected commands, recordings (each test its own domain id).
 lauv_add_lauvsimd_test(lauvsimd_dds_test SOURCES lauvsimd_dds_test.cpp
-  LIBS lauv::dds lauv::recording)
+  LIBS lauv::topics lauv::recording)
 # The example controller and the simulator, two processes in lock-step.
 lauv_add_lauvsimd_test(lauvsimd_autopilot_test SOURCES lauvsimd_autopilot_test.cpp
   LIBS nlohmann_json::nlohmann_json)

@@ -57,7 +57,7 @@ TEST_F(DaemonConfigFile, ShippedDefaultLoads) {
   EXPECT_EQ(c.vehicles[0].name, "lauv_1");
   EXPECT_EQ(c.vehicles[0].vehicle_file, kVehicleFile);
   EXPECT_DOUBLE_EQ(c.vehicles[0].params.mass.mass, 18.0);  // config/vehicles/lauv.yaml
-  EXPECT_DOUBLE_EQ(c.world.step, 0.01);
+  EXPECT_DOUBLE_EQ(world_config(c).step, 0.01);
 }
 
 TEST_F(DaemonConfigFile, RelativeVehicleFileIsFoundNextToTheConfiguration) {
@@ -101,19 +101,21 @@ TEST_F(DaemonConfigFile, Priority150IsOutOfRange) {
 
 TEST_F(DaemonConfigFile, ZeroPeriodIsOutOfRange) {
   const std::string text = set_key(default_config_text(), "  period_ms:", "0");
-  expect_error(text, {"", line_of(text, "period_ms: 0"), "loop.period_ms", "between 0.1 and 1000"});
+  expect_error(text,
+               {"", line_of(text, "period_ms: 0"), "loop.period_ms", "must be in [0.1, 1000] ms"});
 }
 
 TEST_F(DaemonConfigFile, NegativeDurationIsOutOfRange) {
   const std::string text = set_key(default_config_text(), "duration:", "-1");
-  expect_error(text, {"", line_of(text, "duration: -1"), "duration", "0..1e9"});
+  expect_error(text,
+               {"", line_of(text, "duration: -1"), "duration", "must be in [0, 1000000000] s"});
 }
 TEST_F(DaemonConfigFile, InitialSpeedBeyondAnyAuvIsOutOfRange) {
   // 1e200 m/s is finite but its u|u| damping overflows: refused before it reaches the state.
   const std::string text =
       set_key(default_config_text(), "      velocity:", "[1e200, 0.0, 0.0, 0.0, 0.0, 0.0]");
-  expect_error(text,
-               {"", line_of(text, "velocity: [1e200"), "vehicles[0].initial.velocity", "±20 m/s"});
+  expect_error(
+      text, {"", line_of(text, "velocity: [1e200"), "vehicles[0].initial.velocity", "[-20, 20]"});
 }
 
 TEST_F(DaemonConfigFile, UnknownModeListsTheModes) {

@@ -87,7 +87,7 @@ TEST_F(LauvsimdConfigError, Priority150) {
 
 TEST_F(LauvsimdConfigError, ZeroPeriod) {
   const std::string text = set_key(default_config_text(), "  period_ms:", "0");
-  expect_exit_78(text, at(text, "period_ms: 0") + "loop.period_ms: must be between 0.1 and 1000");
+  expect_exit_78(text, at(text, "period_ms: 0") + "loop.period_ms: must be in [0.1, 1000] ms");
 }
 
 TEST_F(LauvsimdConfigError, NegativeDuration) {
@@ -96,7 +96,7 @@ TEST_F(LauvsimdConfigError, NegativeDuration) {
   const auto config = dir_.write("config.yaml", text);
   const RunResult r = run_lauvsimd(dir_.path(), {"--config", config.string(), "--mode", "fast"});
   EXPECT_TRUE(r.status.exited && r.status.code == 78) << r.status.describe() << "\n" << r.err;
-  const std::string message = at(text, "duration: -5") + "duration: must be 0..1e9 s";
+  const std::string message = at(text, "duration: -5") + "duration: must be in [0, 1000000000] s";
   EXPECT_NE(r.err.find(message), std::string::npos) << message << "\n" << r.err;
 }
 

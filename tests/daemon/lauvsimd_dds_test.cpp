@@ -17,7 +17,7 @@
 #include "daemon_process.hpp"
 #include "dds_collector.hpp"
 #include "eventually.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/recording/mcap_reader.hpp"
 #include "test_dir.hpp"
 
@@ -110,7 +110,7 @@ TEST_F(LauvsimdDds, EveryTopicAppearsWithItsTypeAndRate) {
     }
     dds_return_loan(publications.handle(), buf, n);
   }
-  for (const dds::TopicSpec& s : dds::topic_catalogue()) {
+  for (const dds::TopicSpec& s : drivers::topic_catalogue()) {
     if (s.direction != dds::Direction::kDaemonPublishes)
       continue;
     const std::string name = dds::topic_name(s, "lauv_1");

@@ -113,7 +113,7 @@ TEST_F(ScenarioFile, CommandWithoutActuatorsIsAnError) {
 
 TEST_F(ScenarioFile, NegativeTimeIsOutOfRange) {
   const std::string text = "commands:\n  - {t: -1.0, vehicle: lauv_1, thruster: 0.1}\n";
-  expect_error(text, "t: -1.0", "commands[0].t", "must be 0..1e7");
+  expect_error(text, "t: -1.0", "commands[0].t", "must be in [0, 10000000] s");
 }
 
 TEST_F(ScenarioFile, MissingFileIsNamed) {

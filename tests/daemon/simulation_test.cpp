@@ -11,6 +11,7 @@
 #include <string>
 
 #include "config_text.hpp"
+#include "lauv/drivers/device_catalogue.hpp"
 #include "test_dir.hpp"
 
 namespace lauv::daemon {
@@ -108,9 +109,9 @@ TEST_F(SimulationStep, ExternalCommandsComeAfterTheScenarios) {
 // its one step: the Simulation's first step must match "before" bit for bit.
 struct BareWorld {
   model::World world;
-  explicit BareWorld(const DaemonConfig& c) : world(c.world) {
+  explicit BareWorld(const DaemonConfig& c) : world(world_config(c)) {
     const VehicleConfig& v = c.vehicles[0];
-    world.add_vehicle(v.name, v.params, v.initial);
+    world.add_vehicle(v.name, v.params, v.initial.state());
   }
 };
 
@@ -175,7 +176,7 @@ TEST(StateHash, IsFnv1aOverTheLittleEndianBytes) {
 TEST_F(SimulationStep, NonFiniteStateIsDetectedAtTheTickThatProducedIt) {
   // The configuration refuses such speeds; build one in memory that the
   // physics cannot carry (u|u| overflows to infinity in the first tick).
-  config_.vehicles[0].initial.nu(0) = 1e200;
+  config_.vehicles[0].initial.velocity(0) = 1e200;
   const Scenario none;
   Simulation sim(config_, none);
   EXPECT_FALSE(sim.failed());
@@ -203,8 +204,8 @@ struct CountingSink final : drivers::SampleSink {
   std::int64_t last_clock_tick = -1;
   bool push(const drivers::OutgoingSample& s) noexcept override {
     ++count[s.stream];
-    if (s.stream == drivers::StreamId::kClock)
-      last_clock_tick = s.msg.clock.tick;
+    if (s.stream == drivers::stream_id<lauv_msg_SimClock>)
+      last_clock_tick = s.as<lauv_msg_SimClock>().tick;
     return true;
   }
 };
@@ -221,16 +222,16 @@ TEST_F(SimulationStep, DriversQueueTheirSamplesAtTheirRates) {
   CountingSink sink;
   for (int i = 0; i < 100; ++i)
     sim.step({}, &sink);
-  using drivers::StreamId;
-  EXPECT_EQ(sink.count[StreamId::kImu], 50);
-  EXPECT_EQ(sink.count[StreamId::kDepth], 10);
-  EXPECT_EQ(sink.count[StreamId::kGps], 1);
-  EXPECT_EQ(sink.count[StreamId::kDvl], 5);
-  EXPECT_EQ(sink.count[StreamId::kAltimeter], 5);
-  EXPECT_EQ(sink.count[StreamId::kThrusterState], 10);
-  EXPECT_EQ(sink.count[StreamId::kFinState], 10);
-  EXPECT_EQ(sink.count[StreamId::kGroundTruth], 10);
-  EXPECT_EQ(sink.count[StreamId::kClock], 100);
+  using drivers::stream_id;
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_Imu>], 50);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_DepthSensor>], 10);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_Gps>], 1);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_Dvl>], 5);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_Altimeter>], 5);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_ThrusterState>], 10);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_FinState>], 10);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_GroundTruth>], 10);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_SimClock>], 100);
   EXPECT_EQ(sink.last_clock_tick, 100);
   EXPECT_EQ(sim.samples_refused(), 0);
 }

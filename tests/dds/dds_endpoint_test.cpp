@@ -27,7 +27,7 @@ constexpr std::chrono::seconds kTimeout{5};
 
 TEST(DdsEndpoint, WrittenSampleArrivesWithStampedHeader) {
   Participant p(test_domain());
-  const std::string name = vehicle_topic("lauv_1", topic::kDepth);
+  const std::string name = vehicle_topic("lauv_1", "depth");
   Writer<lauv_msg_DepthSensor> w(p, name, StreamKind::kSensor, {.reliable_sensors = true});
   Reader<lauv_msg_DepthSensor> r(p, name, StreamKind::kSensor, {.reliable_sensors = true});
   ASSERT_TRUE(eventually([&] { return w.matched() == 1; }, kTimeout));
@@ -59,7 +59,7 @@ TEST(DdsEndpoint, WrittenSampleArrivesWithStampedHeader) {
 
 TEST(DdsEndpoint, ReliableReaderDoesNotMatchBestEffortWriter) {
   Participant p(test_domain());
-  const std::string name = vehicle_topic("lauv_2", topic::kImu);
+  const std::string name = vehicle_topic("lauv_2", "imu");
   Writer<lauv_msg_Imu> w(p, name, StreamKind::kSensor);  // best effort
   Reader<lauv_msg_Imu> best(p, name, StreamKind::kSensor);
   Reader<lauv_msg_Imu> reliable(p, name, StreamKind::kSensor, {.reliable_sensors = true});
@@ -71,11 +71,11 @@ TEST(DdsEndpoint, ReliableReaderDoesNotMatchBestEffortWriter) {
 
 TEST(DdsEndpoint, LatchedTopicReachesALateReader) {
   Participant p(test_domain());
-  Writer<lauv_msg_SimClock> w(p, topic::kClock, StreamKind::kLatched);
+  Writer<lauv_msg_SimClock> w(p, "lauvsim/clock", StreamKind::kLatched);
   lauv_msg_SimClock c{};
   c.tick = 42;
   ASSERT_TRUE(w.write(c));
-  Reader<lauv_msg_SimClock> late(p, topic::kClock, StreamKind::kLatched);
+  Reader<lauv_msg_SimClock> late(p, "lauvsim/clock", StreamKind::kLatched);
   lauv_msg_SimClock got{};
   ASSERT_TRUE(eventually([&] { return late.take_one(got); }, kTimeout));
   EXPECT_EQ(got.tick, 42);
@@ -100,16 +100,15 @@ TEST(DdsEndpoint, WaitSetWakesOnDataAndOnWake) {
   EXPECT_DOUBLE_EQ(got.command, 0.5);
 }
 
-TEST(DdsTopics, CatalogueNamesEveryTopicOnce) {
-  std::set<std::string> names;
-  for (const TopicSpec& s : topic_catalogue()) {
-    EXPECT_NE(s.descriptor, nullptr) << s.name;
-    EXPECT_TRUE(names.insert(s.name).second) << s.name;
-  }
-  ASSERT_NE(find_topic("imu"), nullptr);
-  EXPECT_EQ(topic_name(*find_topic("imu"), "lauv_1"), "lauv_1/imu");
-  EXPECT_EQ(topic_name(*find_topic(topic::kClock), "lauv_1"), "lauvsim/clock");
-  EXPECT_EQ(find_topic("nope"), nullptr);
+TEST(DdsTopics, TopicNameIsPerVehicleOrNot) {
+  const TopicSpec imu =
+      topic_spec<lauv_msg_Imu>("imu", StreamKind::kSensor, Direction::kDaemonPublishes, true);
+  const TopicSpec clock = topic_spec<lauv_msg_SimClock>("lauvsim/clock", StreamKind::kLatched,
+                                                        Direction::kDaemonPublishes, false);
+  EXPECT_EQ(topic_name(imu, "lauv_1"), "lauv_1/imu");
+  EXPECT_EQ(topic_name(clock, "lauv_1"), "lauvsim/clock");
+  EXPECT_STREQ(imu.idl_name, "lauv::msg::Imu");
+  EXPECT_EQ(imu.descriptor, &lauv_msg_Imu_desc);
 }
 
 TEST(DdsDomain, MissingProfileFileIsAClearError) {

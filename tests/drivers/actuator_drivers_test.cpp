@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "lauv/drivers/device_catalogue.hpp"
+
 namespace lauv::drivers {
 namespace {
 
@@ -107,16 +109,16 @@ TEST(ActuatorDrivers, FeedbackOnItsScheduleWithStateAndMode) {
   int thruster = 0, fins = 0;
   for (const OutgoingSample& s : sink.samples) {
     EXPECT_EQ(s.vehicle, 3);
-    if (s.stream == StreamId::kThrusterState) {
+    if (s.stream == stream_id<lauv_msg_ThrusterState>) {
       ++thruster;
-      EXPECT_STREQ(s.msg.thruster.header.vehicle, "lauv_4");
-      EXPECT_DOUBLE_EQ(s.msg.thruster.rpm, 1234.0);
-      EXPECT_DOUBLE_EQ(s.msg.thruster.command, 0.25);
-      EXPECT_EQ(s.msg.thruster.header.sim_time_ns % (50 * kMs), 0);
-    } else if (s.stream == StreamId::kFinState) {
+      EXPECT_STREQ(s.as<lauv_msg_ThrusterState>().header.vehicle, "lauv_4");
+      EXPECT_DOUBLE_EQ(s.as<lauv_msg_ThrusterState>().rpm, 1234.0);
+      EXPECT_DOUBLE_EQ(s.as<lauv_msg_ThrusterState>().command, 0.25);
+      EXPECT_EQ(s.as<lauv_msg_ThrusterState>().header.sim_time_ns % (50 * kMs), 0);
+    } else if (s.stream == stream_id<lauv_msg_FinState>) {
       ++fins;
-      EXPECT_DOUBLE_EQ(s.msg.fins.angle[2], 0.03);
-      EXPECT_EQ(s.msg.fins.mode, lauv_msg_ACTUATOR_IDLE);
+      EXPECT_DOUBLE_EQ(s.as<lauv_msg_FinState>().angle[2], 0.03);
+      EXPECT_EQ(s.as<lauv_msg_FinState>().mode, lauv_msg_ACTUATOR_IDLE);
     }
   }
   EXPECT_EQ(thruster, 4);

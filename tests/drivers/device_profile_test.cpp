@@ -13,6 +13,7 @@
 #include <string>
 
 #include "lauv/drivers/vehicle_sensors.hpp"
+#include "lauv/model/yaml_reader.hpp"
 
 namespace lauv::drivers {
 namespace {
@@ -99,14 +100,16 @@ class DeviceProfileTest : public ::testing::Test {
 
 TEST_F(DeviceProfileTest, ShippedFileHasEveryDevice) {
   const DeviceProfile p = load_device_profile(kShipped);
-  ASSERT_TRUE(p.imu && p.depth && p.gps && p.lbl && p.dvl && p.altimeter);
-  EXPECT_EQ(p.imu->timing.rate_hz, 50.0);
-  EXPECT_EQ(p.imu->timing.jitter, JitterKind::kNormal);
-  EXPECT_DOUBLE_EQ(p.lbl->timing.rate_hz, 0.5);  // period_s: 2.0
-  ASSERT_EQ(p.lbl->beacons.size(), 2u);
-  EXPECT_EQ(p.lbl->beacons[1].id, 2u);
-  EXPECT_EQ(p.lbl->beacons[1].position_ned, model::Vector3(0.0, 100.0, 3.0));
-  EXPECT_EQ(p.gps->max_antenna_depth_m, 0.5);
+  ASSERT_TRUE(p.sensor<devices::Imu>() && p.sensor<devices::Depth>() && p.sensor<devices::Gps>() &&
+              p.sensor<devices::Lbl>() && p.sensor<devices::Dvl>() &&
+              p.sensor<devices::Altimeter>());
+  EXPECT_EQ(p.sensor<devices::Imu>()->timing.rate_hz, 50.0);
+  EXPECT_EQ(p.sensor<devices::Imu>()->timing.jitter, JitterKind::kNormal);
+  EXPECT_DOUBLE_EQ(p.sensor<devices::Lbl>()->timing.rate_hz, 0.5);  // period_s: 2.0
+  ASSERT_EQ(p.sensor<devices::Lbl>()->beacons.size(), 2u);
+  EXPECT_EQ(p.sensor<devices::Lbl>()->beacons[1].id, 2u);
+  EXPECT_EQ(p.sensor<devices::Lbl>()->beacons[1].position_ned, model::Vector3(0.0, 100.0, 3.0));
+  EXPECT_EQ(p.sensor<devices::Gps>()->max_antenna_depth_m, 0.5);
   EXPECT_EQ(p.actuators.command_timeout, std::chrono::milliseconds(500));
   EXPECT_EQ(p.actuators.thruster_feedback_rate_hz, 10.0);
   EXPECT_EQ(p.source, kShipped.string());
@@ -121,15 +124,15 @@ TEST_F(DeviceProfileTest, ShippedFileHasEveryDevice) {
 
 TEST_F(DeviceProfileTest, AbsentSectionsAreNotSimulated) {
   const DeviceProfile p = load_device_profile(write("depth:\n  timing:\n    rate_hz: 20\n"));
-  EXPECT_FALSE(p.imu);
-  ASSERT_TRUE(p.depth);
-  EXPECT_EQ(p.depth->pressure.white_sigma, 0.0);
-  EXPECT_EQ(p.depth->atmospheric_pressure_pa, 101325.0);
+  EXPECT_FALSE(p.sensor<devices::Imu>());
+  ASSERT_TRUE(p.sensor<devices::Depth>());
+  EXPECT_EQ(p.sensor<devices::Depth>()->pressure.white_sigma, 0.0);
+  EXPECT_EQ(p.sensor<devices::Depth>()->atmospheric_pressure_pa, 101325.0);
   EXPECT_EQ(p.actuators.command_timeout, std::chrono::milliseconds(500));
   const VehicleSensors sensors(p, 0, "v", GeodeticOrigin{}, 1, std::chrono::milliseconds(10));
   ASSERT_EQ(sensors.drivers().size(), 1u);
-  EXPECT_NE(sensors.find(StreamId::kDepth), nullptr);
-  EXPECT_EQ(sensors.find(StreamId::kImu), nullptr);
+  EXPECT_NE(sensors.find(stream_id<lauv_msg_DepthSensor>), nullptr);
+  EXPECT_EQ(sensors.find(stream_id<lauv_msg_Imu>), nullptr);
 }
 
 TEST_F(DeviceProfileTest, UnknownKey) {
@@ -183,9 +186,9 @@ TEST_F(DeviceProfileTest, HistogramRelativeToTheFile) {
                                            "    jitter: histogram\n    histogram: depth.hist\n"),
                               "lauv.yaml");
   const DeviceProfile p = load_device_profile(file);
-  EXPECT_EQ(p.depth->timing.jitter, JitterKind::kHistogram);
-  EXPECT_EQ(p.depth->timing.histogram.total(), 4u);
-  EXPECT_EQ(p.depth->timing.histogram.latency_s[1], 2000e-6);
+  EXPECT_EQ(p.sensor<devices::Depth>()->timing.jitter, JitterKind::kHistogram);
+  EXPECT_EQ(p.sensor<devices::Depth>()->timing.histogram.total(), 4u);
+  EXPECT_EQ(p.sensor<devices::Depth>()->timing.histogram.latency_s[1], 2000e-6);
 }
 
 TEST_F(DeviceProfileTest, JitterParameterWithoutItsKind) {

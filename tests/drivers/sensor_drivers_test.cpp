@@ -8,12 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "lauv/drivers/altimeter_driver.hpp"
-#include "lauv/drivers/depth_driver.hpp"
-#include "lauv/drivers/dvl_driver.hpp"
-#include "lauv/drivers/gps_driver.hpp"
-#include "lauv/drivers/imu_driver.hpp"
-#include "lauv/drivers/lbl_driver.hpp"
+#include "lauv/drivers/device_catalogue.hpp"
 #include "sensor_test_support.hpp"
 
 namespace lauv::drivers {
@@ -26,7 +21,11 @@ using testing::kTickNs;
 using testing::Truth;
 using testing::VectorSink;
 
-const SensorSetup kSetup{"v", 1, kTickNs};
+// The setup the catalogue gives device D's driver, on vehicle "v".
+template <class D>
+SensorSetup setup(const GeodeticOrigin& origin = {}) {
+  return sensor_setup<D>("v", 1, kTickNs, origin);
+}
 constexpr double kPi = std::numbers::pi;
 
 TimingProfile rate(double hz, double latency_s = 0.0) {
@@ -57,9 +56,9 @@ OutgoingSample one(SensorDriver& driver, const Truth& truth, std::int64_t tick =
 TEST(ImuDriver, AtRestLevelReadsMinusG) {
   ImuProfile p;
   p.timing = rate(50.0);
-  ImuDriver imu(p, kSetup);
+  ImuDriver imu(p, setup<devices::Imu>());
   Truth truth;
-  const lauv_msg_Imu m = one(imu, truth).msg.imu;
+  const lauv_msg_Imu m = one(imu, truth).as<lauv_msg_Imu>();
   EXPECT_NEAR(m.specific_force[0], 0.0, 1e-12);
   EXPECT_NEAR(m.specific_force[1], 0.0, 1e-12);
   EXPECT_NEAR(m.specific_force[2], -kG, 1e-12);
@@ -75,14 +74,14 @@ TEST(ImuDriver, AtRestLevelReadsMinusG) {
 TEST(ImuDriver, WithoutAccelerationReadsGravityOnly) {
   ImuProfile p;
   p.timing = rate(50.0);
-  ImuDriver imu(p, kSetup);
+  ImuDriver imu(p, setup<devices::Imu>());
   Truth truth;
   SensorContext ctx = truth.at(0);
   ctx.acceleration = nullptr;
   VectorSink sink;
   ASSERT_EQ(imu.sample(ctx, sink), 0);
   ASSERT_EQ(sink.samples.size(), 1u);
-  EXPECT_NEAR(sink.samples[0].msg.imu.specific_force[2], -kG, 1e-12);
+  EXPECT_NEAR(sink.samples[0].as<lauv_msg_Imu>().specific_force[2], -kG, 1e-12);
 }
 
 // Gravity in body axes for ZYX angles (Fossen eq. 2.18, third column of Rᵀ):
@@ -90,11 +89,11 @@ TEST(ImuDriver, WithoutAccelerationReadsGravityOnly) {
 TEST(ImuDriver, RotatedGravityAndAttitude) {
   ImuProfile p;
   p.timing = rate(50.0);
-  ImuDriver imu(p, kSetup);
+  ImuDriver imu(p, setup<devices::Imu>());
   Truth truth;
   const double roll = 30 * kDeg, pitch = 20 * kDeg, yaw = 200 * kDeg;
   truth.set_euler(roll, pitch, yaw);
-  const lauv_msg_Imu m = one(imu, truth).msg.imu;
+  const lauv_msg_Imu m = one(imu, truth).as<lauv_msg_Imu>();
   EXPECT_NEAR(m.specific_force[0], kG * std::sin(pitch), 1e-12);
   EXPECT_NEAR(m.specific_force[1], -kG * std::cos(pitch) * std::sin(roll), 1e-12);
   EXPECT_NEAR(m.specific_force[2], -kG * std::cos(pitch) * std::cos(roll), 1e-12);
@@ -109,11 +108,11 @@ TEST(ImuDriver, RotatedGravityAndAttitude) {
 TEST(ImuDriver, SteadyTurnFeelsTheCentripetalAcceleration) {
   ImuProfile p;
   p.timing = rate(50.0);
-  ImuDriver imu(p, kSetup);
+  ImuDriver imu(p, setup<devices::Imu>());
   Truth truth;
   truth.state.nu << 1.5, 0, 0, 0, 0, 0.2;
   truth.acceleration << 0.01, 0.02, 0.03, 0, 0, 0;
-  const lauv_msg_Imu m = one(imu, truth).msg.imu;
+  const lauv_msg_Imu m = one(imu, truth).as<lauv_msg_Imu>();
   EXPECT_NEAR(m.specific_force[0], 0.01, 1e-12);
   EXPECT_NEAR(m.specific_force[1], 0.02 + 0.3, 1e-12);
   EXPECT_NEAR(m.specific_force[2], 0.03 - kG, 1e-12);
@@ -123,17 +122,17 @@ TEST(ImuDriver, SteadyTurnFeelsTheCentripetalAcceleration) {
 TEST(ImuDriver, SamplesOnItsScheduleWithItsLatency) {
   ImuProfile p;
   p.timing = rate(50.0, 0.002);
-  ImuDriver imu(p, kSetup);
+  ImuDriver imu(p, setup<devices::Imu>());
   EXPECT_EQ(imu.topic(), "imu");
-  EXPECT_EQ(imu.stream(), StreamId::kImu);
+  EXPECT_EQ(imu.stream(), stream_id<lauv_msg_Imu>);
   EXPECT_DOUBLE_EQ(imu.rate_hz(), 50.0);
   const auto s = run(imu, Truth{}, 0, 100);
   ASSERT_EQ(s.size(), 50u);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const std::int64_t t = static_cast<std::int64_t>(2 * i) * kTickNs;
-    EXPECT_EQ(s[i].msg.imu.header.sim_time_ns, t);
+    EXPECT_EQ(s[i].as<lauv_msg_Imu>().header.sim_time_ns, t);
     EXPECT_EQ(s[i].release_ns, t + 2'000'000);
-    EXPECT_EQ(s[i].stream, StreamId::kImu);
+    EXPECT_EQ(s[i].stream, stream_id<lauv_msg_Imu>);
   }
 }
 
@@ -142,15 +141,15 @@ TEST(ImuDriver, SamplesOnItsScheduleWithItsLatency) {
 TEST(DepthDriver, HydrostaticPressureAndDepth) {
   DepthProfile p;
   p.timing = rate(10.0);
-  DepthDriver depth(p, kSetup);
+  DepthDriver depth(p, setup<devices::Depth>());
   Truth truth;
   truth.state.position.z() = 10.0;
-  const lauv_msg_DepthSensor m = one(depth, truth).msg.depth;
+  const lauv_msg_DepthSensor m = one(depth, truth).as<lauv_msg_DepthSensor>();
   EXPECT_NEAR(m.pressure, 101325.0 + 1000.0 * 9.81 * 10.0, 1e-9);  // 199425 Pa
   EXPECT_NEAR(m.depth, 10.0, 1e-12);
 
   truth.state.position.z() = -0.2;  // out of the water: the atmosphere
-  const lauv_msg_DepthSensor air = one(depth, truth, 10).msg.depth;
+  const lauv_msg_DepthSensor air = one(depth, truth, 10).as<lauv_msg_DepthSensor>();
   EXPECT_NEAR(air.pressure, 101325.0, 1e-9);
   EXPECT_NEAR(air.depth, 0.0, 1e-12);
 }
@@ -163,14 +162,14 @@ TEST(DepthDriver, DepthIsDerivedFromThePressure) {
   p.pressure.bias = 981.0;
   Truth truth;
   truth.state.position.z() = 10.0;
-  DepthDriver biased(p, kSetup);
-  EXPECT_NEAR(one(biased, truth).msg.depth.depth, 10.1, 1e-12);
+  DepthDriver biased(p, setup<devices::Depth>());
+  EXPECT_NEAR(one(biased, truth).as<lauv_msg_DepthSensor>().depth, 10.1, 1e-12);
 
   DepthProfile salt;
   salt.timing = rate(10.0);
   salt.driver_water_density = 1025.0;
-  DepthDriver sea(salt, kSetup);
-  const lauv_msg_DepthSensor m = one(sea, truth).msg.depth;
+  DepthDriver sea(salt, setup<devices::Depth>());
+  const lauv_msg_DepthSensor m = one(sea, truth).as<lauv_msg_DepthSensor>();
   EXPECT_NEAR(m.pressure, 101325.0 + kRho * kG * 10.0, 1e-9);
   EXPECT_NEAR(m.depth, 10.0 * 1000.0 / 1025.0, 1e-12);
 }
@@ -187,7 +186,7 @@ GpsProfile gps_profile() {
 }
 
 TEST(GpsDriver, FixOnlyAtTheSurfaceAfterTheTimeToFirstFix) {
-  GpsDriver gps(gps_profile(), GeodeticOrigin{41.185, -8.706, 0.0}, kSetup);
+  GpsDriver gps(gps_profile(), setup<devices::Gps>(GeodeticOrigin{41.185, -8.706, 0.0}));
   Truth truth;
   truth.state.position.z() = 0.2;  // antenna at 0.1 m
   VectorSink sink;
@@ -202,7 +201,7 @@ TEST(GpsDriver, FixOnlyAtTheSurfaceAfterTheTimeToFirstFix) {
   run_to(2000, 3000);
   ASSERT_EQ(sink.samples.size(), 30u);
   for (std::size_t i = 0; i < 30; ++i) {
-    const lauv_msg_Gps& m = sink.samples[i].msg.gps;
+    const lauv_msg_Gps& m = sink.samples[i].as<lauv_msg_Gps>();
     const bool expected = (i >= 5 && i < 10) || i >= 25;
     EXPECT_EQ(m.valid, expected) << "t = " << i << " s";
     if (expected) {
@@ -218,24 +217,24 @@ TEST(GpsDriver, FixOnlyAtTheSurfaceAfterTheTimeToFirstFix) {
 TEST(GpsDriver, AntennaHeightDecidesWhetherItIsOutOfTheWater) {
   GpsProfile p = gps_profile();
   p.time_to_first_fix_s = 0.0;
-  GpsDriver gps(p, GeodeticOrigin{}, kSetup);
+  GpsDriver gps(p, setup<devices::Gps>(GeodeticOrigin{}));
   Truth truth;
   truth.state.position.z() = 0.65;  // antenna at 0.55 m
-  EXPECT_FALSE(one(gps, truth, 0).msg.gps.valid);
+  EXPECT_FALSE(one(gps, truth, 0).as<lauv_msg_Gps>().valid);
   truth.state.position.z() = 0.59;  // antenna at 0.49 m
-  EXPECT_TRUE(one(gps, truth, 100).msg.gps.valid);
+  EXPECT_TRUE(one(gps, truth, 100).as<lauv_msg_Gps>().valid);
 }
 
 TEST(GpsDriver, PositionOfAKnownOffsetAndTheVelocity) {
   GpsProfile p = gps_profile();
   p.antenna_height_m = 0.0;
   p.time_to_first_fix_s = 0.0;
-  GpsDriver gps(p, GeodeticOrigin{41.185, -8.706, 0.0}, kSetup);
+  GpsDriver gps(p, setup<devices::Gps>(GeodeticOrigin{41.185, -8.706, 0.0}));
   Truth truth;
   truth.state.position = {1000.0, 0.0, 0.0};
   truth.set_euler(0.0, 0.0, -90 * kDeg);  // heading west
   truth.state.nu << 1.2, 0, 0, 0, 0, 0;
-  const lauv_msg_Gps m = one(gps, truth).msg.gps;
+  const lauv_msg_Gps m = one(gps, truth).as<lauv_msg_Gps>();
   ASSERT_TRUE(m.valid);
   const double rho = testing::meridian_radius(41.185 * kDeg);
   EXPECT_NEAR(m.latitude, testing::latitude_north_of(41.185, 1000.0), 1e-3 / rho / kDeg);
@@ -250,12 +249,12 @@ TEST(GpsDriver, HorizontalNoiseIsInMetres) {
   p.time_to_first_fix_s = 0.0;
   p.timing = rate(100.0);
   p.horizontal.white_sigma = 2.0;
-  GpsDriver gps(p, GeodeticOrigin{0.0, 0.0, 0.0}, kSetup);
+  GpsDriver gps(p, setup<devices::Gps>(GeodeticOrigin{0.0, 0.0, 0.0}));
   const double m_per_deg_lat = testing::meridian_radius(0.0) * kDeg;
   const int n = 20000;
   double sum2 = 0.0;
   for (const OutgoingSample& s : run(gps, Truth{}, 0, n)) {
-    const double north = s.msg.gps.latitude * m_per_deg_lat;
+    const double north = s.as<lauv_msg_Gps>().latitude * m_per_deg_lat;
     sum2 += north * north;
   }
   EXPECT_NEAR(sum2 / n, 4.0, 5.0 * 4.0 * std::sqrt(2.0 / n));
@@ -275,13 +274,13 @@ LblProfile lbl_profile() {
 }
 
 TEST(LblDriver, PingsBeaconsInTurnAndReleasesAtTheReply) {
-  LblDriver lbl(lbl_profile(), kSetup);
+  LblDriver lbl(lbl_profile(), setup<devices::Lbl>());
   Truth truth;
   truth.state.position = {0.0, 0.0, 5.0};
   const auto s = run(lbl, truth, 0, 1000);  // pings at 0, 2, 4, 6, 8 s
   ASSERT_EQ(s.size(), 5u);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const lauv_msg_LblRange& m = s[i].msg.lbl;
+    const lauv_msg_LblRange& m = s[i].as<lauv_msg_LblRange>();
     const double r = i % 2 == 0 ? 100.0 : 200.0;
     EXPECT_TRUE(m.valid);
     EXPECT_EQ(m.beacon_id, i % 2 == 0 ? 7u : 9u);
@@ -298,19 +297,19 @@ TEST(LblDriver, NoReplyAtTheSurfaceOrOutOfRange) {
   Truth truth;
   truth.state.position = {0.0, 0.0, 0.3};  // above min_depth
   {
-    LblDriver lbl(lbl_profile(), kSetup);
+    LblDriver lbl(lbl_profile(), setup<devices::Lbl>());
     for (const OutgoingSample& s : run(lbl, truth, 0, 1000)) {
-      EXPECT_FALSE(s.msg.lbl.valid);
-      EXPECT_EQ(s.msg.lbl.range, 0.0);
+      EXPECT_FALSE(s.as<lauv_msg_LblRange>().valid);
+      EXPECT_EQ(s.as<lauv_msg_LblRange>().range, 0.0);
     }
   }
   LblProfile far = lbl_profile();
   far.beacons = {{3, {1500.0, 0.0, 5.0}}};
-  LblDriver lbl(far, kSetup);
+  LblDriver lbl(far, setup<devices::Lbl>());
   truth.state.position = {0.0, 0.0, 5.0};
   const OutgoingSample s = one(lbl, truth);
-  EXPECT_FALSE(s.msg.lbl.valid);
-  EXPECT_EQ(s.msg.lbl.beacon_id, 3u);
+  EXPECT_FALSE(s.as<lauv_msg_LblRange>().valid);
+  EXPECT_EQ(s.as<lauv_msg_LblRange>().beacon_id, 3u);
   // Reported when the listening window for max_range closes.
   EXPECT_EQ(s.release_ns, std::llround((2.0 * 1000.0 / 1500.0 + 0.05) * 1e9));
 }
@@ -318,11 +317,11 @@ TEST(LblDriver, NoReplyAtTheSurfaceOrOutOfRange) {
 TEST(LblDriver, LostReplies) {
   LblProfile p = lbl_profile();
   p.reply_loss = 1.0;
-  LblDriver lbl(p, kSetup);
+  LblDriver lbl(p, setup<devices::Lbl>());
   Truth truth;
   truth.state.position = {0.0, 0.0, 5.0};
   for (const OutgoingSample& s : run(lbl, truth, 0, 1000))
-    EXPECT_FALSE(s.msg.lbl.valid);
+    EXPECT_FALSE(s.as<lauv_msg_LblRange>().valid);
 }
 
 // --- DVL and altimeter -------------------------------------------------------
@@ -332,7 +331,7 @@ TEST(DvlDriver, BottomLockOnlyWithinItsAltitudeRange) {
   p.timing = rate(5.0);
   p.min_altitude_m = 0.3;
   p.max_altitude_m = 110.0;
-  DvlDriver dvl(p, kSetup);
+  DvlDriver dvl(p, setup<devices::Dvl>());
   Truth truth(40.0);
   truth.state.nu << 1.4, 0.1, -0.05, 0, 0, 0.1;
   struct Case {
@@ -342,7 +341,7 @@ TEST(DvlDriver, BottomLockOnlyWithinItsAltitudeRange) {
   std::int64_t tick = 0;
   for (const Case& c : {Case{20.0, true}, Case{39.8, false}, Case{39.6, true}, Case{0.1, true}}) {
     truth.state.position.z() = c.depth;
-    const lauv_msg_Dvl m = one(dvl, truth, tick).msg.dvl;
+    const lauv_msg_Dvl m = one(dvl, truth, tick).as<lauv_msg_Dvl>();
     tick += 20;
     EXPECT_EQ(m.bottom_lock, c.lock) << c.depth;
     if (c.lock) {
@@ -357,9 +356,9 @@ TEST(DvlDriver, BottomLockOnlyWithinItsAltitudeRange) {
   }
   Truth deep(200.0);
   deep.state.position.z() = 89.0;  // 111 m above the seabed
-  EXPECT_FALSE(one(dvl, deep, tick).msg.dvl.bottom_lock);
+  EXPECT_FALSE(one(dvl, deep, tick).as<lauv_msg_Dvl>().bottom_lock);
   Truth open_water;  // no seabed
-  EXPECT_FALSE(one(dvl, open_water, tick + 20).msg.dvl.bottom_lock);
+  EXPECT_FALSE(one(dvl, open_water, tick + 20).as<lauv_msg_Dvl>().bottom_lock);
 }
 
 TEST(AltimeterDriver, ValidWithinItsBeamRange) {
@@ -367,25 +366,25 @@ TEST(AltimeterDriver, ValidWithinItsBeamRange) {
   p.timing = rate(10.0);
   p.min_range_m = 0.3;
   p.max_range_m = 50.0;
-  AltimeterDriver alt(p, kSetup);
+  AltimeterDriver alt(p, setup<devices::Altimeter>());
   Truth truth(40.0);
   truth.state.position.z() = 10.0;
-  lauv_msg_Altimeter m = one(alt, truth, 0).msg.altimeter;
+  lauv_msg_Altimeter m = one(alt, truth, 0).as<lauv_msg_Altimeter>();
   EXPECT_TRUE(m.valid);
   EXPECT_NEAR(m.altitude, 30.0, 1e-12);
   // Pitched 60°: the beam meets the seabed at 30 / cos 60° = 60 m > 50 m.
   truth.set_euler(0.0, 60 * kDeg, 0.0);
-  EXPECT_FALSE(one(alt, truth, 10).msg.altimeter.valid);
+  EXPECT_FALSE(one(alt, truth, 10).as<lauv_msg_Altimeter>().valid);
   // 45°: 42.4 m, in range; the vertical altitude is reported.
   truth.set_euler(0.0, 45 * kDeg, 0.0);
-  m = one(alt, truth, 20).msg.altimeter;
+  m = one(alt, truth, 20).as<lauv_msg_Altimeter>();
   EXPECT_TRUE(m.valid);
   EXPECT_NEAR(m.altitude, 30.0, 1e-12);
   truth.set_euler(0.0, 0.0, 0.0);
   truth.state.position.z() = 39.8;  // 0.2 m: too close
-  EXPECT_FALSE(one(alt, truth, 30).msg.altimeter.valid);
+  EXPECT_FALSE(one(alt, truth, 30).as<lauv_msg_Altimeter>().valid);
   Truth open_water;
-  EXPECT_FALSE(one(alt, open_water, 40).msg.altimeter.valid);
+  EXPECT_FALSE(one(alt, open_water, 40).as<lauv_msg_Altimeter>().valid);
 }
 
 }  // namespace

@@ -53,22 +53,14 @@ std::vector<double> latencies(const TimingProfile& p, int n, std::uint64_t seed 
   return out;
 }
 
-TEST(TimingModel, RateGivesWholeTicks) {
-  const ConfigLocation where{"dev.yaml", 7, "imu.timing.rate_hz"};
-  EXPECT_EQ(ticks_per_sample(50.0, kTick, where), 2);
-  EXPECT_EQ(ticks_per_sample(100.0, kTick, where), 1);
-  EXPECT_EQ(ticks_per_sample(0.5, kTick, where), 200);
-  EXPECT_EQ(ticks_per_sample(20.0, 5'000'000, where), 10);
-  for (double bad : {3.0, 30.0, 200.0, 0.0, -1.0}) {
-    try {
-      ticks_per_sample(bad, kTick, where);
-      ADD_FAILURE() << bad << " Hz accepted";
-    } catch (const ConfigFileError& e) {
-      EXPECT_EQ(e.file(), "dev.yaml");
-      EXPECT_EQ(e.line(), 7);
-      EXPECT_EQ(e.key(), "imu.timing.rate_hz");
-    }
-  }
+TEST(TimingModel, ARateThatIsNotWholeTicksIsAProgrammingError) {
+  // The device file's validation refuses such a rate at its key
+  // (device_profile_test); a profile that reaches the model unvalidated is a bug.
+  TimingProfile p;
+  p.rate_hz = 3.0;
+  EXPECT_THROW(TimingModel(p, kTick), std::invalid_argument);
+  p.rate_hz = 50.0;
+  EXPECT_EQ(TimingModel(p, kTick).period_ticks(), 2);
 }
 
 TEST(TimingModel, DueEveryPeriodFromThePhase) {
@@ -208,7 +200,7 @@ class HistogramTest : public ::testing::Test {
   }
   ConfigFileError error_of(const std::string& text) {
     try {
-      load_latency_histogram(write(text));
+      load_latency_distribution(write(text));
     } catch (const ConfigFileError& e) {
       return e;
     }
@@ -232,7 +224,7 @@ TEST_F(HistogramTest, DrawsReproduceTheFilesDistribution) {
       "# Max Latencies: 00400 00400\n");
   TimingProfile p;
   p.jitter = JitterKind::kHistogram;
-  p.histogram = load_latency_histogram(file);
+  p.histogram = load_latency_distribution(file);
   ASSERT_EQ(p.histogram.total(), 300u);
   const std::vector<double> bins = {100e-6, 150e-6, 200e-6, 400e-6};
   const std::vector<double> prob = {40.0 / 300, 0.0, 200.0 / 300, 60.0 / 300};
@@ -267,7 +259,7 @@ TEST_F(HistogramTest, BadFilesNameTheLine) {
   }
   EXPECT_NE(std::string(error_of("# nothing\n10 0\n").what()).find("no counts"), std::string::npos);
   try {
-    load_latency_histogram(dir_ / "missing.hist");
+    load_latency_distribution(dir_ / "missing.hist");
     ADD_FAILURE() << "a missing file was accepted";
   } catch (const ConfigFileError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.hist"), std::string::npos);

@@ -91,25 +91,26 @@ bool same_bits(const std::vector<OutgoingSample>& a, const std::vector<OutgoingS
     return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i].stream != b[i].stream || a[i].release_ns != b[i].release_ns ||
-        std::memcmp(&a[i].msg, &b[i].msg, sizeof a[i].msg) != 0)
+        std::memcmp(a[i].payload, b[i].payload, sizeof a[i].payload) != 0)
       return false;
   }
   return true;
 }
 
-constexpr StreamId kSensors[] = {StreamId::kImu, StreamId::kDepth, StreamId::kGps,
-                                 StreamId::kLbl, StreamId::kDvl,   StreamId::kAltimeter};
+constexpr StreamId kSensors[] = {stream_id<lauv_msg_Imu>, stream_id<lauv_msg_DepthSensor>,
+                                 stream_id<lauv_msg_Gps>, stream_id<lauv_msg_LblRange>,
+                                 stream_id<lauv_msg_Dvl>, stream_id<lauv_msg_Altimeter>};
 
 TEST(VehicleSensors, EveryBranchIsExercised) {
   const auto s = run_profile(load_device_profile(kShipped), 1);
   int gps_valid = 0, gps_invalid = 0, lbl_valid = 0, lbl_invalid = 0, lock = 0, no_lock = 0;
   for (const auto& x : s) {
-    if (x.stream == StreamId::kGps)
-      (x.msg.gps.valid ? gps_valid : gps_invalid)++;
-    if (x.stream == StreamId::kLbl)
-      (x.msg.lbl.valid ? lbl_valid : lbl_invalid)++;
-    if (x.stream == StreamId::kDvl)
-      (x.msg.dvl.bottom_lock ? lock : no_lock)++;
+    if (x.stream == stream_id<lauv_msg_Gps>)
+      (x.as<lauv_msg_Gps>().valid ? gps_valid : gps_invalid)++;
+    if (x.stream == stream_id<lauv_msg_LblRange>)
+      (x.as<lauv_msg_LblRange>().valid ? lbl_valid : lbl_invalid)++;
+    if (x.stream == stream_id<lauv_msg_Dvl>)
+      (x.as<lauv_msg_Dvl>().bottom_lock ? lock : no_lock)++;
   }
   EXPECT_GT(gps_valid, 0);
   EXPECT_GT(gps_invalid, 0);
@@ -138,23 +139,23 @@ TEST(VehicleSensors, AddingASensorChangesNoOtherSensor) {
   for (StreamId removed : kSensors) {
     DeviceProfile fewer = full;
     switch (removed) {
-      case StreamId::kImu:
-        fewer.imu.reset();
+      case stream_id<lauv_msg_Imu>:
+        fewer.sensor<devices::Imu>().reset();
         break;
-      case StreamId::kDepth:
-        fewer.depth.reset();
+      case stream_id<lauv_msg_DepthSensor>:
+        fewer.sensor<devices::Depth>().reset();
         break;
-      case StreamId::kGps:
-        fewer.gps.reset();
+      case stream_id<lauv_msg_Gps>:
+        fewer.sensor<devices::Gps>().reset();
         break;
-      case StreamId::kLbl:
-        fewer.lbl.reset();
+      case stream_id<lauv_msg_LblRange>:
+        fewer.sensor<devices::Lbl>().reset();
         break;
-      case StreamId::kDvl:
-        fewer.dvl.reset();
+      case stream_id<lauv_msg_Dvl>:
+        fewer.sensor<devices::Dvl>().reset();
         break;
       default:
-        fewer.altimeter.reset();
+        fewer.sensor<devices::Altimeter>().reset();
         break;
     }
     const auto some = run_profile(fewer, 7);
@@ -171,14 +172,17 @@ TEST(VehicleSensors, AddingASensorChangesNoOtherSensor) {
 TEST(VehicleSensors, ChangingALatencyProfileChangesNoMeasurement) {
   const DeviceProfile p = load_device_profile(kShipped);
   DeviceProfile q = p;
-  q.imu->timing.jitter = JitterKind::kExponential;
-  q.imu->timing.jitter_s = 0.004;
-  const auto a = only(run_profile(p, 3), StreamId::kImu);
-  const auto b = only(run_profile(q, 3), StreamId::kImu);
+  q.sensor<devices::Imu>()->timing.jitter = JitterKind::kExponential;
+  q.sensor<devices::Imu>()->timing.jitter_s = 0.004;
+  const auto a = only(run_profile(p, 3), stream_id<lauv_msg_Imu>);
+  const auto b = only(run_profile(q, 3), stream_id<lauv_msg_Imu>);
   ASSERT_EQ(a.size(), b.size());
   bool release_differs = false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(std::memcmp(&a[i].msg.imu, &b[i].msg.imu, sizeof a[i].msg.imu), 0) << i;
+    EXPECT_EQ(std::memcmp(&a[i].as<lauv_msg_Imu>(), &b[i].as<lauv_msg_Imu>(),
+                          sizeof a[i].as<lauv_msg_Imu>()),
+              0)
+        << i;
     release_differs |= a[i].release_ns != b[i].release_ns;
   }
   EXPECT_TRUE(release_differs);
@@ -186,12 +190,14 @@ TEST(VehicleSensors, ChangingALatencyProfileChangesNoMeasurement) {
 
 TEST(VehicleSensors, EachVehicleHasItsOwnStreams) {
   const DeviceProfile p = load_device_profile(kShipped);
-  const auto a = only(run_profile(p, 5, "lauv_1", 1000), StreamId::kImu);
-  const auto b = only(run_profile(p, 5, "lauv_2", 1000), StreamId::kImu);
+  const auto a = only(run_profile(p, 5, "lauv_1", 1000), stream_id<lauv_msg_Imu>);
+  const auto b = only(run_profile(p, 5, "lauv_2", 1000), stream_id<lauv_msg_Imu>);
   ASSERT_EQ(a.size(), b.size());
   int same = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    same += a[i].msg.imu.specific_force[0] == b[i].msg.imu.specific_force[0] ? 1 : 0;
+    same += a[i].as<lauv_msg_Imu>().specific_force[0] == b[i].as<lauv_msg_Imu>().specific_force[0]
+                ? 1
+                : 0;
   EXPECT_EQ(same, 0);
 }
 

@@ -1,16 +1,16 @@
 lauv_add_test(recording_mcap_test SOURCES mcap_writer_test.cpp LIBS lauv::recording)
-lauv_add_test(recording_dds_recorder_test SOURCES dds_recorder_test.cpp LIBS lauv::recording
+lauv_add_test(recording_dds_recorder_test SOURCES dds_recorder_test.cpp LIBS lauv::recording lauv::topics
   LABELS concurrency)
 
 # @mcap/core (the official TypeScript reader) checks our files; scripts/install-deps
 # puts it in build/npm of the source tree (LAUV_NPM_DIR in the environment overrides).
 lauv_add_test(recording_mcap_validation_test SOURCES mcap_validation_test.cpp
-  LIBS lauv::recording nlohmann_json::nlohmann_json)
+  LIBS lauv::recording lauv::topics nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_mcap_validation_test PRIVATE
   LAUV_NPM_DIR="${PROJECT_SOURCE_DIR}/build/npm")
 
 # `lauvsim record-info`, run as a user runs it.
 lauv_add_test(recording_record_info_cli_test SOURCES record_info_cli_test.cpp
-  LIBS lauv::recording nlohmann_json::nlohmann_json)
+  LIBS lauv::recording lauv::topics nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_record_info_cli_test PRIVATE LAUVSIM_EXE="$<TARGET_FILE:lauvsim>")
 add_dependencies(recording_record_info_cli_test lauvsim)

@@ -16,7 +16,7 @@
 
 #include "eventually.hpp"
 #include "lauv/dds/endpoint.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/idl/idl_schema.hpp"
 #include "lauv/recording/mcap_reader.hpp"
 
@@ -67,8 +67,9 @@ std::uint64_t u64_at(const std::vector<std::uint8_t>& b, std::size_t at) {
 
 std::vector<RecordedTopic> topics(const std::string& vehicle) {
   std::vector<RecordedTopic> t;
-  for (const char* name : {dds::topic::kDepth, dds::topic::kClock, dds::topic::kThrusterCommand}) {
-    const dds::TopicSpec* spec = dds::find_topic(name);
+  for (const char* name :
+       {drivers::devices::Depth::name, drivers::topic::kClock, drivers::topic::kThrusterCommand}) {
+    const dds::TopicSpec* spec = drivers::find_topic(name);
     t.push_back({dds::topic_name(*spec, vehicle), spec});
   }
   return t;
@@ -81,7 +82,7 @@ TEST_F(DdsRecorderTest, RecordsEveryKindOfStreamAsCdr) {
   DdsRecorder rec(p, list, path);
   dds::Writer<lauv_msg_DepthSensor> depth(p, "lauv_1/depth", dds::StreamKind::kSensor,
                                           {.reliable_sensors = true});
-  dds::Writer<lauv_msg_SimClock> clock(p, dds::topic::kClock, dds::StreamKind::kLatched);
+  dds::Writer<lauv_msg_SimClock> clock(p, drivers::topic::kClock, dds::StreamKind::kLatched);
   dds::Writer<lauv_msg_ThrusterCommand> cmd(p, "lauv_1/thruster/command",
                                             dds::StreamKind::kCommand);
   ASSERT_TRUE(
@@ -185,7 +186,7 @@ TEST_F(DdsRecorderTest, BadTopicListIsAClearError) {
   dds::Participant p(test_domain());
   std::vector<RecordedTopic> none{{"lauv_1/imu", nullptr}};
   EXPECT_THROW(DdsRecorder(p, none, dir_ / "x.mcap"), std::invalid_argument);
-  const dds::TopicSpec* imu = dds::find_topic(dds::topic::kImu);
+  const dds::TopicSpec* imu = drivers::find_topic(drivers::devices::Imu::name);
   std::vector<RecordedTopic> twice{{"lauv_1/imu", imu}, {"lauv_1/imu", imu}};
   EXPECT_THROW(DdsRecorder(p, twice, dir_ / "y.mcap"), std::invalid_argument);
   std::vector<RecordedTopic> ok{{"lauv_1/imu", imu}};
@@ -194,11 +195,11 @@ TEST_F(DdsRecorderTest, BadTopicListIsAClearError) {
 
 TEST(CatalogueTopics, EveryVehicleTopicPerVehicleAndDaemonTopicsOnce) {
   const std::vector<std::string> vehicles{"lauv_1", "lauv_2"};
-  const auto list = catalogue_topics(vehicles);
+  const auto list = catalogue_topics(drivers::topic_catalogue(), vehicles);
   // Each per-vehicle entry of the catalogue once per vehicle, each daemon-wide
-  // one once (topics.hpp).
+  // one once (topic_catalogue.hpp).
   std::size_t per_vehicle = 0, daemon_wide = 0;
-  for (const dds::TopicSpec& s : dds::topic_catalogue())
+  for (const dds::TopicSpec& s : drivers::topic_catalogue())
     (s.per_vehicle ? per_vehicle : daemon_wide) += 1;
   EXPECT_GE(per_vehicle, 11u);
   EXPECT_EQ(list.size(), per_vehicle * 2 + daemon_wide);

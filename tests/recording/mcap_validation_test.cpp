@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "lauv/dds/endpoint.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/recording/dds_recorder.hpp"
 #include "lauv/recording/mcap_writer.hpp"
 
@@ -163,8 +163,8 @@ TEST_F(McapValidation, RecorderFileReadsThroughTheIndex) {
   config.domain_id = 182;
   dds::Participant p(config);
   const fs::path path = dir_ / "recorded.mcap";
-  const dds::TopicSpec* imu = dds::find_topic(dds::topic::kImu);
-  const dds::TopicSpec* clock = dds::find_topic(dds::topic::kClock);
+  const dds::TopicSpec* imu = drivers::find_topic(drivers::devices::Imu::name);
+  const dds::TopicSpec* clock = drivers::find_topic(drivers::topic::kClock);
   std::vector<RecordedTopic> topics{{"lauv_1/imu", imu}, {"lauvsim/clock", clock}};
   DdsRecorder rec(p, topics, path, {.writer = {.chunk_size = 4096}});
   dds::Writer<lauv_msg_Imu> w(p, "lauv_1/imu", dds::StreamKind::kSensor,

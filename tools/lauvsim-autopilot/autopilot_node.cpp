@@ -12,7 +12,7 @@
 #include "lauv/autopilot/autopilot.hpp"
 #include "lauv/autopilot/estimator.hpp"
 #include "lauv/dds/endpoint.hpp"
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "summary_report.hpp"
 
 namespace lauv::autopilot {
@@ -72,22 +72,23 @@ class Node {
       : o_(o),
         participant_(o.domain),
         qos_{.reliable_sensors = o.lockstep},
-        imu_(participant_, topic(dds::topic::kImu), dds::StreamKind::kSensor, qos_),
-        depth_(participant_, topic(dds::topic::kDepth), dds::StreamKind::kSensor, qos_),
-        dvl_(participant_, topic(dds::topic::kDvl), dds::StreamKind::kSensor, qos_),
-        gps_(participant_, topic(dds::topic::kGps), dds::StreamKind::kSensor, qos_),
-        thruster_state_(participant_, topic(dds::topic::kThrusterState), dds::StreamKind::kSensor,
-                        qos_),
-        fin_state_(participant_, topic(dds::topic::kFinState), dds::StreamKind::kSensor, qos_),
-        clock_(participant_, dds::topic::kClock, dds::StreamKind::kLatched, qos_),
-        thruster_cmd_(participant_, topic(dds::topic::kThrusterCommand), dds::StreamKind::kCommand),
-        fin_cmd_(participant_, topic(dds::topic::kFinCommand), dds::StreamKind::kCommand),
+        imu_(participant_, topic(drivers::devices::Imu::name), dds::StreamKind::kSensor, qos_),
+        depth_(participant_, topic(drivers::devices::Depth::name), dds::StreamKind::kSensor, qos_),
+        dvl_(participant_, topic(drivers::devices::Dvl::name), dds::StreamKind::kSensor, qos_),
+        gps_(participant_, topic(drivers::devices::Gps::name), dds::StreamKind::kSensor, qos_),
+        thruster_state_(participant_, topic(drivers::topic::kThrusterState),
+                        dds::StreamKind::kSensor, qos_),
+        fin_state_(participant_, topic(drivers::topic::kFinState), dds::StreamKind::kSensor, qos_),
+        clock_(participant_, drivers::topic::kClock, dds::StreamKind::kLatched, qos_),
+        thruster_cmd_(participant_, topic(drivers::topic::kThrusterCommand),
+                      dds::StreamKind::kCommand),
+        fin_cmd_(participant_, topic(drivers::topic::kFinCommand), dds::StreamKind::kCommand),
         waitset_(participant_),
         autopilot_(o.mission, o.plant, o.gains),
         estimator_(o.plant),
         period_ns_(std::max<std::int64_t>(1, std::llround(1e9 / o.control_rate))) {
     if (o.lockstep)
-      ack_ = dds::Writer<lauv_msg_LockstepAck>(participant_, dds::topic::kLockstepAck,
+      ack_ = dds::Writer<lauv_msg_LockstepAck>(participant_, drivers::topic::kLockstepAck,
                                                dds::StreamKind::kProtocol);
     for (dds_entity_t r :
          {imu_.reader.handle(), depth_.reader.handle(), dvl_.reader.handle(), gps_.reader.handle(),

@@ -8,5 +8,5 @@ add_executable(lauvsim-bridge
   bridge_config.cpp
 )
 target_link_libraries(lauvsim-bridge PRIVATE
-  lauv::dds yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog lauv::build_flags)
+  lauv::topics lauv::model yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog lauv::build_flags)
 install(TARGETS lauvsim-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "lauv/drivers/topic_catalogue.hpp"
+
 namespace lauv::bridge {
 namespace {
 
@@ -50,7 +52,7 @@ void add_routes(BridgeConfig& c, const YAML::Node& list, const char* key, ToWher
       throw ConfigError(where + ": needs topic and rate_hz");
     Route r;
     const std::string name = get<std::string>(e, "topic", where);
-    r.spec = dds::find_topic(name);
+    r.spec = drivers::find_topic(name);
     if (r.spec == nullptr)
       throw ConfigError(where + ": '" + name +
                         "' is not a topic of the catalogue (docs/topics.md)");

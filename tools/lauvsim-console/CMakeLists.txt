@@ -12,7 +12,7 @@ target_link_libraries(lauv_console_view PUBLIC lauv::idl PRIVATE fmt::fmt lauv::
 
 add_library(lauv_console STATIC shore_subscriber.cpp abort_sender.cpp)
 add_library(lauv::console ALIAS lauv_console)
-target_link_libraries(lauv_console PUBLIC lauv::console_view lauv::dds PRIVATE spdlog::spdlog
+target_link_libraries(lauv_console PUBLIC lauv::console_view lauv::topics PRIVATE spdlog::spdlog
   lauv::build_flags)
 
 find_package(Curses REQUIRED)

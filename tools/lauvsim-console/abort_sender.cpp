@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 
 namespace lauv::console {
 
@@ -16,7 +16,8 @@ void AbortSender::send(const std::string& vehicle, const std::string& reason,
   try {
     if (!p.writer)
       p.writer = std::make_unique<dds::Writer<lauv_msg_Abort>>(
-          participant_, dds::vehicle_topic(vehicle, dds::topic::kAbort), dds::StreamKind::kLatched);
+          participant_, dds::vehicle_topic(vehicle, drivers::topic::kAbort),
+          dds::StreamKind::kLatched);
     lauv_msg_Abort a{};
     std::strncpy(a.header.vehicle, vehicle.c_str(), sizeof a.header.vehicle - 1);
     std::strncpy(a.reason, reason.c_str(), sizeof a.reason - 1);

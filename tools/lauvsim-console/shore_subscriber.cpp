@@ -2,19 +2,20 @@
 
 #include <spdlog/spdlog.h>
 
-#include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 
 namespace lauv::console {
 
-namespace topic = dds::topic;
+namespace topic = drivers::topic;
+namespace devices = drivers::devices;  // the console shows these sensors by name, on purpose
 
 struct ShoreSubscriber::VehicleReaders {
   VehicleReaders(const dds::Participant& p, const std::string& v)
       : truth(p, dds::vehicle_topic(v, topic::kGroundTruth), dds::StreamKind::kSensor),
-        depth(p, dds::vehicle_topic(v, topic::kDepth), dds::StreamKind::kSensor),
-        gps(p, dds::vehicle_topic(v, topic::kGps), dds::StreamKind::kSensor),
-        dvl(p, dds::vehicle_topic(v, topic::kDvl), dds::StreamKind::kSensor),
-        lbl(p, dds::vehicle_topic(v, topic::kLbl), dds::StreamKind::kSensor),
+        depth(p, dds::vehicle_topic(v, devices::Depth::name), dds::StreamKind::kSensor),
+        gps(p, dds::vehicle_topic(v, devices::Gps::name), dds::StreamKind::kSensor),
+        dvl(p, dds::vehicle_topic(v, devices::Dvl::name), dds::StreamKind::kSensor),
+        lbl(p, dds::vehicle_topic(v, devices::Lbl::name), dds::StreamKind::kSensor),
         thruster(p, dds::vehicle_topic(v, topic::kThrusterState), dds::StreamKind::kSensor),
         fins(p, dds::vehicle_topic(v, topic::kFinState), dds::StreamKind::kSensor) {}
 
@@ -48,7 +49,7 @@ std::string vehicle_of(const char* topic_name) {
   const std::size_t slash = name.find('/');
   if (slash == std::string::npos || slash == 0)
     return {};
-  const dds::TopicSpec* spec = dds::find_topic(std::string_view(name).substr(slash + 1));
+  const dds::TopicSpec* spec = drivers::find_topic(std::string_view(name).substr(slash + 1));
   if (spec == nullptr || !spec->per_vehicle || spec->direction != dds::Direction::kDaemonPublishes)
     return {};
   return name.substr(0, slash);

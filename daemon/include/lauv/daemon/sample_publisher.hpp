@@ -12,11 +12,13 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lauv/daemon/command_counters.hpp"
 #include "lauv/daemon/daemon_config.hpp"
 #include "lauv/dds/endpoint.hpp"
+#include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/drivers/outgoing_sample.hpp"
 #include "lauv/platform/spsc_queue.hpp"
 
@@ -49,7 +51,8 @@ class SamplePublisher {
   const PublisherStats& stats() const noexcept { return stats_; }
 
  private:
-  struct VehicleWriters;
+  /// One writer per stream of the catalogue (those of its scope only).
+  using StreamWriters = std::array<dds::SampleWriter, drivers::kStreamCount>;
   struct Pending {
     drivers::OutgoingSample sample;
     std::uint64_t order;  // arrival order: equal release times keep it
@@ -62,9 +65,9 @@ class SamplePublisher {
   const DaemonConfig& config_;
   platform::SpscQueue<drivers::OutgoingSample>& queue_;
   const CommandCounters* counters_;
-  std::vector<std::unique_ptr<VehicleWriters>> writers_;
-  dds::Writer<lauv_msg_SimClock> clock_;
-  std::vector<Pending> heap_;  // min-heap on (release_ns, order)
+  std::vector<std::unique_ptr<StreamWriters>> vehicle_writers_;  // the per-vehicle streams
+  StreamWriters daemon_writers_;                                 // the daemon-wide ones (clock)
+  std::vector<Pending> heap_;                                    // min-heap on (release_ns, order)
   std::uint64_t order_ = 0;
   std::int64_t clock_ticks_;
   bool paced_;

@@ -11,16 +11,56 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "lauv/daemon/daemon_config.hpp"
 #include "lauv/drivers/actuator_command_event.hpp"
+#include "lauv/model/config_field.hpp"
 
 namespace lauv::daemon {
 
 using drivers::ActuatorCommandEvent;
+
+/// One entry of the file, as written.
+struct ScenarioCommand {
+  double t = 0.0;  // s of sim time
+  std::string vehicle;
+  std::optional<double> thruster;  // [-1, 1]
+  std::vector<double> fins;        // rad (the file: fins in rad or fins_deg in degrees)
+};
+
+struct ScenarioFile {
+  std::vector<ScenarioCommand> commands;
+};
+
+template <class A>
+void serialize(A& a, ScenarioCommand& c) {
+  a.field("t", c.t,
+          {.unit = "s",
+           .range = model::between(0, 1e7),
+           .required = true,
+           .doc = "sim time: applied at the first tick boundary at or after it"});
+  a.field("vehicle", c.vehicle, {.required = true, .doc = "a vehicle of the configuration"});
+  a.field("thruster", c.thruster, {.range = model::between(-1, 1), .doc = "thruster command"});
+  a.field("fins", c.fins, {.unit = "rad", .either = "fins_deg", .items = 4, .doc = "fins 0..3"});
+  a.field("fins_deg", c.fins,
+          {.unit = "deg",
+           .scale = model::kDegree,
+           .either = "fins",
+           .items = 4,
+           .doc = "the same in degrees"});
+  a.rule("t", [&](const auto&) -> std::string {
+    return c.thruster || !c.fins.empty() ? "" : "a command needs thruster, fins or fins_deg";
+  });
+}
+
+template <class A>
+void serialize(A& a, ScenarioFile& f) {
+  a.sections("commands", f.commands, {.required = true, .doc = "applied in time, then file order"});
+}
 
 class Scenario {
  public:

@@ -1,8 +1,10 @@
-// Typed writers and readers over the Cyclone C API. A Writer stamps each
-// sample's header with the writer's sequence number and the wall-clock
-// publication time (design.md), so every publisher does it the same way. The
-// data path never throws: write() and take() report failure by their result,
-// so a vanished peer costs a counted error, not a thread.
+// Writers and readers over the Cyclone C API, typed (Writer<T>, Reader<T>)
+// or by a TopicSpec for code that handles samples without knowing their type
+// (SampleWriter, SampleReader). A writer stamps each sample's header with its
+// sequence number and the wall-clock publication time (design.md), so every
+// publisher does it the same way. The data path never throws: write() and
+// take() report failure by their result, so a vanished peer costs a counted
+// error, not a thread.
 #pragma once
 
 #include <dds/dds.h>
@@ -15,6 +17,8 @@
 #include "lauv/dds/domain.hpp"
 #include "lauv/dds/message_types.hpp"
 #include "lauv/dds/qos.hpp"
+#include "lauv/dds/topics.hpp"
+#include "lauv/msg/header.h"
 
 namespace lauv::dds {
 
@@ -38,33 +42,25 @@ class Entity {
   dds_entity_t e_ = 0;
 };
 
-/// Creates (or finds) the topic `name` of type T. Throws DdsError.
-template <class T>
-Entity create_topic(const Participant& p, const std::string& name) {
-  return Entity(check(
-      dds_create_topic(p.handle(), MessageType<T>::descriptor(), name.c_str(), nullptr, nullptr),
-      ("create topic " + name).c_str()));
-}
-
-template <class T>
-class Writer {
+/// A writer of the topic a TopicSpec describes, for code that holds its
+/// samples as bytes (the daemon's publisher): the sample is the C struct of
+/// the spec's type, which starts with its Header. write() stamps the
+/// header's sequence number and wall-clock publication time (design.md), so
+/// every publisher does it the same way.
+class SampleWriter {
  public:
-  Writer() = default;
+  SampleWriter() = default;
   /// Throws DdsError.
-  Writer(const Participant& p, const std::string& topic, StreamKind kind,
-         const QosOptions& options = {})
-      : topic_(create_topic<T>(p, topic)), name_(topic) {
-    const Qos qos = make_qos(kind, options);
-    writer_ = Entity(check(dds_create_writer(p.handle(), topic_.handle(), qos.get(), nullptr),
-                           ("create writer " + topic).c_str()));
-  }
+  SampleWriter(const Participant& p, const std::string& topic, const TopicSpec& spec,
+               const QosOptions& options = {});
 
-  /// Stamps header.seq and header.wall_time_ns, then writes. False on a DDS
-  /// error (counted in errors()).
-  bool write(T& sample) noexcept {
-    sample.header.seq = ++seq_;
-    sample.header.wall_time_ns = wall_time_ns();
-    if (dds_write(writer_.handle(), &sample) < 0) {
+  /// `sample` points at a struct of the spec's type. Stamps header.seq and
+  /// header.wall_time_ns, then writes. False on a DDS error (counted in errors()).
+  bool write(void* sample) noexcept {
+    auto* header = static_cast<lauv_msg_Header*>(sample);
+    header->seq = ++seq_;
+    header->wall_time_ns = wall_time_ns();
+    if (dds_write(writer_.handle(), sample) < 0) {
       ++errors_;
       return false;
     }
@@ -89,6 +85,36 @@ class Writer {
   std::uint64_t errors_ = 0;
 };
 
+/// The writer of a topic of type T (a SampleWriter that takes only T).
+template <class T>
+class Writer {
+ public:
+  Writer() = default;
+  /// Throws DdsError.
+  Writer(const Participant& p, const std::string& topic, StreamKind kind,
+         const QosOptions& options = {})
+      : w_(p, topic, topic_spec<T>(topic.c_str(), kind, Direction::kDaemonPublishes, false),
+           options) {}
+
+  bool write(T& sample) noexcept { return w_.write(&sample); }
+  std::uint32_t matched() const noexcept { return w_.matched(); }
+  std::uint64_t last_seq() const noexcept { return w_.last_seq(); }
+  std::uint64_t errors() const noexcept { return w_.errors(); }
+  const std::string& topic() const noexcept { return w_.topic(); }
+  dds_entity_t handle() const noexcept { return w_.handle(); }
+  explicit operator bool() const noexcept { return static_cast<bool>(w_); }
+
+ private:
+  SampleWriter w_;
+};
+
+/// The topic and a reader of it, with the QoS of the spec's kind. Throws DdsError.
+struct ReaderEntities {
+  Entity topic, reader;
+};
+ReaderEntities open_reader(const Participant& p, const std::string& topic, const TopicSpec& spec,
+                           const QosOptions& options);
+
 template <class T>
 class Reader {
  public:
@@ -96,10 +122,11 @@ class Reader {
   /// Throws DdsError.
   Reader(const Participant& p, const std::string& topic, StreamKind kind,
          const QosOptions& options = {})
-      : topic_(create_topic<T>(p, topic)), name_(topic) {
-    const Qos qos = make_qos(kind, options);
-    reader_ = Entity(check(dds_create_reader(p.handle(), topic_.handle(), qos.get(), nullptr),
-                           ("create reader " + topic).c_str()));
+      : name_(topic) {
+    ReaderEntities e = open_reader(
+        p, topic, topic_spec<T>(topic.c_str(), kind, Direction::kDaemonSubscribes, false), options);
+    topic_ = std::move(e.topic);
+    reader_ = std::move(e.reader);
   }
 
   /// Takes up to out.size() valid samples into `out` (no allocation); returns
@@ -134,6 +161,50 @@ class Reader {
   const std::string& topic() const noexcept { return name_; }
   dds_entity_t handle() const noexcept { return reader_.handle(); }
   explicit operator bool() const noexcept { return static_cast<bool>(reader_); }
+
+ private:
+  Entity topic_;
+  Entity reader_;
+  std::string name_;
+};
+
+/// A reader of the topic a TopicSpec describes, for code that handles samples
+/// without knowing their C type (measurement programs): each sample is seen
+/// through its Header, which every lauvsim type starts with.
+class SampleReader {
+ public:
+  SampleReader() = default;
+  /// Throws DdsError.
+  SampleReader(const Participant& p, const std::string& topic, const TopicSpec& spec,
+               const QosOptions& options = {});
+
+  /// Takes what the reader holds and calls f(header, sample) for each valid
+  /// sample (loaned: valid during the call only). Returns how many, or a
+  /// negative Cyclone return code.
+  template <class F>
+  int take_each(F&& f) noexcept {
+    constexpr int kBatch = 32;
+    int total = 0;
+    for (;;) {
+      void* samples[kBatch] = {};
+      dds_sample_info_t infos[kBatch];
+      const int n = dds_take(reader_.handle(), samples, infos, kBatch, kBatch);
+      if (n < 0)
+        return n;
+      for (int i = 0; i < n; ++i) {
+        if (!infos[i].valid_data)
+          continue;
+        f(*static_cast<const lauv_msg_Header*>(samples[i]), samples[i]);
+        ++total;
+      }
+      if (n > 0)
+        dds_return_loan(reader_.handle(), samples, n);
+      if (n < kBatch)
+        return total;
+    }
+  }
+  dds_entity_t handle() const noexcept { return reader_.handle(); }
+  const std::string& topic() const noexcept { return name_; }
 
  private:
   Entity topic_;

@@ -17,6 +17,7 @@
 #include "lauv/drivers/actuator_command_event.hpp"
 #include "lauv/drivers/outgoing_sample.hpp"
 #include "lauv/model/actuator_dynamics.hpp"
+#include "lauv/msg/actuators.h"
 #include "lauv/platform/clock.hpp"
 
 namespace lauv::drivers {

@@ -8,6 +8,7 @@
 
 #include "lauv/drivers/noise_model.hpp"
 #include "lauv/drivers/sampled_sensor.hpp"
+#include "lauv/msg/sensors.h"
 
 namespace lauv::drivers {
 
@@ -18,12 +19,24 @@ struct AltimeterProfile {
   NoiseProfile altitude;  // m
 };
 
-class AltimeterDriver final : public SampledSensor {
+template <class A>
+void serialize(A& a, AltimeterProfile& p) {
+  a.section("timing", p.timing, {.required = true});
+  a.field("min_range_m", p.min_range_m,
+          {.unit = "m", .range = model::at_least(0), .doc = "beam range window"});
+  a.field("max_range_m", p.max_range_m, {.unit = "m", .infinity = true, .doc = "> min_range_m"});
+  a.rule("max_range_m", [&](const auto&) {
+    return range_window_problem(p.min_range_m, p.max_range_m, "min_range_m");
+  });
+  a.section("altitude", p.altitude, {.doc = "m"});
+}
+
+class AltimeterDriver final : public SensorOf<lauv_msg_Altimeter> {
  public:
   AltimeterDriver(const AltimeterProfile& profile, const SensorSetup& setup);
 
  private:
-  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, lauv_msg_Altimeter& m) noexcept override;
 
   AltimeterProfile profile_;
   NoiseChannel altitude_;

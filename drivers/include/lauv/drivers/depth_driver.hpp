@@ -8,6 +8,7 @@
 
 #include "lauv/drivers/noise_model.hpp"
 #include "lauv/drivers/sampled_sensor.hpp"
+#include "lauv/msg/sensors.h"
 
 namespace lauv::drivers {
 
@@ -20,12 +21,25 @@ struct DepthProfile {
   double driver_water_density = 0.0;
 };
 
-class DepthDriver final : public SampledSensor {
+template <class A>
+void serialize(A& a, DepthProfile& p) {
+  a.section("timing", p.timing, {.required = true});
+  a.section("pressure", p.pressure, {.doc = "Pa"});
+  a.field(
+      "atmospheric_pressure_pa", p.atmospheric_pressure_pa,
+      {.unit = "Pa", .range = model::above(0), .doc = "p_atm, also the driver's assumed value"});
+  a.field("driver_water_density", p.driver_water_density,
+          {.unit = "kg/m³",
+           .range = model::at_least(0),
+           .doc = "what the driver assumes to convert pressure to depth; 0: the vehicle's ρ"});
+}
+
+class DepthDriver final : public SensorOf<lauv_msg_DepthSensor> {
  public:
   DepthDriver(const DepthProfile& profile, const SensorSetup& setup);
 
  private:
-  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, lauv_msg_DepthSensor& m) noexcept override;
 
   DepthProfile profile_;
   NoiseChannel pressure_;

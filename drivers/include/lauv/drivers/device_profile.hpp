@@ -1,11 +1,13 @@
 // The devices of one vehicle, read from its device file (config/devices/
-// lauv.yaml is the LAUV's): a profile per sensor, each optional (a sensor
-// whose section is absent is not simulated), and the actuator timing.
+// lauv.yaml is the LAUV's): a profile per device of the catalogue
+// (device_catalogue.hpp), each optional (a device whose section is absent is
+// not simulated), and the actuator timing.
 //
-// The reading is strict (model::YamlSection): an unknown key, a wrong type, a
-// negative sigma, a probability outside [0, 1], a rate that is not a whole
-// number of loop ticks, a missing histogram file... are a ConfigFileError
-// naming the file, the line and the key. docs/drivers.md lists every key.
+// The file's keys are the profiles' declarations (serialize() beside each
+// profile): the reading is strict (model::ConfigReader) and the validation
+// (model::ConfigValidator) checks every range, every rate against the loop's
+// tick and every rule, each a ConfigFileError naming the file, the line and
+// the key. docs/drivers.md lists every key, from these declarations.
 #pragma once
 
 #include <chrono>
@@ -13,47 +15,62 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include "lauv/drivers/actuator_profile.hpp"
-#include "lauv/drivers/altimeter_driver.hpp"
-#include "lauv/drivers/depth_driver.hpp"
-#include "lauv/drivers/dvl_driver.hpp"
-#include "lauv/drivers/gps_driver.hpp"
-#include "lauv/drivers/imu_driver.hpp"
-#include "lauv/drivers/lbl_driver.hpp"
-#include "lauv/model/yaml_reader.hpp"
+#include "lauv/drivers/device_catalogue.hpp"
+#include "lauv/model/config_field.hpp"
 #include "lauv/platform/clock.hpp"
 
 namespace lauv::drivers {
 
-struct DeviceProfile {
-  std::optional<ImuProfile> imu;
-  std::optional<DepthProfile> depth;
-  std::optional<GpsProfile> gps;
-  std::optional<LblProfile> lbl;
-  std::optional<DvlProfile> dvl;
-  std::optional<AltimeterProfile> altimeter;
-  ActuatorProfile actuators;  // defaults when the section is absent
-  std::string source;         // the file it was read from
+template <class List>
+struct OptionalProfiles;
+template <class... D>
+struct OptionalProfiles<TypeList<D...>> {
+  using type = std::tuple<std::optional<typename D::Profile>...>;
 };
 
-/// The top-level keys of a device file (all optional), for a caller that
-/// builds the YamlSection itself.
-model::YamlSection::Keys device_profile_keys();
+struct DeviceProfile {
+  OptionalProfiles<Devices>::type sensors;  // one per device of the catalogue
+  ActuatorProfile actuators;                // defaults when the section is absent
+  std::string source;                       // the file it was read from
 
-/// Reads a device file. Rates are checked against `tick_period` (the
-/// daemon's loop period); histogram files are relative to the file's folder.
+  /// The profile of device D (a catalogue entry); empty: not carried.
+  template <class D>
+  std::optional<typename D::Profile>& sensor() noexcept {
+    return std::get<std::optional<typename D::Profile>>(sensors);
+  }
+  template <class D>
+  const std::optional<typename D::Profile>& sensor() const noexcept {
+    return std::get<std::optional<typename D::Profile>>(sensors);
+  }
+};
+
+template <class A>
+void serialize(A& a, DeviceProfile& p) {
+  for_each_type(Devices{}, [&]<class D>(std::type_identity<D>) {
+    a.section(D::name, p.template sensor<D>(), {.doc = D::summary});
+  });
+  a.section("actuators", p.actuators, {.doc = "the thruster and fin drivers"});
+}
+
+/// Reads and validates a device file. Rates are checked against
+/// `tick_period` (the daemon's loop period); histogram files are relative to
+/// the file's folder. Throws model::ConfigFileError.
 DeviceProfile load_device_profile(const std::filesystem::path& path,
                                   platform::Duration tick_period = std::chrono::milliseconds(10));
 
-/// Parses YAML text (`source` names it in errors).
+/// Parses and validates YAML text (`source` names it in errors).
 DeviceProfile parse_device_profile(std::string_view text, const std::string& source,
                                    const std::filesystem::path& base_dir,
                                    platform::Duration tick_period = std::chrono::milliseconds(10));
 
-/// Parses a section made with device_profile_keys().
-DeviceProfile parse_device_profile(const model::YamlSection& top,
-                                   const std::filesystem::path& base_dir,
-                                   platform::Duration tick_period = std::chrono::milliseconds(10));
+/// As a nested file of the daemon's configuration (validated against its loop period).
+DeviceProfile read_device_file(const std::filesystem::path& path, model::ConfigOrigin& origin);
+void validate_device_file(const DeviceProfile& profile, const model::ConfigOrigin& origin,
+                          const model::ValidationContext& context);
+inline constexpr model::NestedFile<DeviceProfile> kDeviceFile{read_device_file,
+                                                              validate_device_file};
 
 }  // namespace lauv::drivers

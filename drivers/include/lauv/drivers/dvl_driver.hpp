@@ -11,6 +11,7 @@
 
 #include "lauv/drivers/noise_model.hpp"
 #include "lauv/drivers/sampled_sensor.hpp"
+#include "lauv/msg/sensors.h"
 
 namespace lauv::drivers {
 
@@ -22,12 +23,26 @@ struct DvlProfile {
   NoiseProfile altitude;  // m
 };
 
-class DvlDriver final : public SampledSensor {
+template <class A>
+void serialize(A& a, DvlProfile& p) {
+  a.section("timing", p.timing, {.required = true});
+  a.field("min_altitude_m", p.min_altitude_m,
+          {.unit = "m", .range = model::at_least(0), .doc = "bottom lock from this altitude"});
+  a.field("max_altitude_m", p.max_altitude_m,
+          {.unit = "m", .infinity = true, .doc = "up to this altitude; > min_altitude_m"});
+  a.rule("max_altitude_m", [&](const auto&) {
+    return range_window_problem(p.min_altitude_m, p.max_altitude_m, "min_altitude_m");
+  });
+  a.section("velocity", p.velocity, {.doc = "per axis, m/s over ground"});
+  a.section("altitude", p.altitude, {.doc = "m"});
+}
+
+class DvlDriver final : public SensorOf<lauv_msg_Dvl> {
  public:
   DvlDriver(const DvlProfile& profile, const SensorSetup& setup);
 
  private:
-  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, lauv_msg_Dvl& m) noexcept override;
 
   DvlProfile profile_;
   std::array<NoiseChannel, 3> velocity_;

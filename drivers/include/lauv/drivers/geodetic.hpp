@@ -6,6 +6,7 @@
 // time on the loop thread.
 #pragma once
 
+#include "lauv/model/config_field.hpp"
 #include "lauv/model/types.hpp"
 
 namespace lauv::drivers {
@@ -15,6 +16,15 @@ struct GeodeticOrigin {  // WGS-84 position of the NED origin
   double longitude_deg = 0.0;
   double altitude_m = 0.0;
 };
+
+template <class A>
+void serialize(A& a, GeodeticOrigin& o) {
+  a.field("latitude_deg", o.latitude_deg,
+          {.unit = "deg", .range = model::between(-90, 90), .required = true});
+  a.field("longitude_deg", o.longitude_deg,
+          {.unit = "deg", .range = model::between(-180, 180), .required = true});
+  a.field("altitude_m", o.altitude_m, {.unit = "m", .doc = "above the WGS-84 ellipsoid"});
+}
 
 /// A WGS-84 position: latitude, longitude (deg) and height above the ellipsoid (m).
 struct GeodeticPosition {

@@ -18,6 +18,7 @@
 #include "lauv/drivers/geodetic.hpp"
 #include "lauv/drivers/noise_model.hpp"
 #include "lauv/drivers/sampled_sensor.hpp"
+#include "lauv/msg/sensors.h"
 
 namespace lauv::drivers {
 
@@ -34,13 +35,33 @@ struct GpsProfile {
   NoiseProfile course;               // course over ground, rad
 };
 
-class GpsDriver final : public SampledSensor {
+template <class A>
+void serialize(A& a, GpsProfile& p) {
+  using model::at_least;
+  a.section("timing", p.timing, {.required = true});
+  a.field("antenna_height_m", p.antenna_height_m, {.unit = "m", .doc = "above the CB, body −z"});
+  a.field("max_antenna_depth_m", p.max_antenna_depth_m,
+          {.unit = "m",
+           .range = at_least(0),
+           .doc = "a fix only with the antenna within this depth of the surface"});
+  a.field("time_to_first_fix_s", p.time_to_first_fix_s,
+          {.unit = "s", .range = at_least(0), .doc = "after each surfacing (and at start)"});
+  a.field("satellites", p.satellites, {.range = model::between(1, 255), .doc = "with a fix"});
+  a.field("hdop", p.hdop, {.range = model::above(0), .doc = "with a fix"});
+  a.section("horizontal", p.horizontal, {.doc = "north and east error, m"});
+  a.section("vertical", p.vertical, {.doc = "down error, m"});
+  a.section("speed", p.speed, {.doc = "speed over ground, m/s"});
+  a.section("course", p.course, {.doc = "course over ground, rad"});
+}
+
+class GpsDriver final : public SensorOf<lauv_msg_Gps> {
  public:
-  GpsDriver(const GpsProfile& profile, const GeodeticOrigin& origin, const SensorSetup& setup);
+  /// The fix is converted to WGS-84 through `setup.origin`.
+  GpsDriver(const GpsProfile& profile, const SensorSetup& setup);
 
  private:
   void observe(const SensorContext& ctx) noexcept override;
-  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, lauv_msg_Gps& m) noexcept override;
   model::Vector3 antenna_ned(const SensorContext& ctx) const noexcept;
 
   GpsProfile profile_;

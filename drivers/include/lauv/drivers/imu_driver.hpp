@@ -12,6 +12,7 @@
 
 #include "lauv/drivers/noise_model.hpp"
 #include "lauv/drivers/sampled_sensor.hpp"
+#include "lauv/msg/sensors.h"
 
 namespace lauv::drivers {
 
@@ -24,12 +25,22 @@ struct ImuProfile {
   NoiseProfile heading;        // compass heading, rad
 };
 
-class ImuDriver final : public SampledSensor {
+template <class A>
+void serialize(A& a, ImuProfile& p) {
+  a.section("timing", p.timing, {.required = true});
+  a.section("gyro", p.gyro, {.doc = "per axis, rad/s"});
+  a.section("accelerometer", p.accelerometer, {.doc = "per axis, m/s²"});
+  a.section("roll_pitch", p.roll_pitch, {.doc = "AHRS roll and pitch, rad"});
+  a.section("yaw", p.yaw, {.doc = "AHRS yaw, rad"});
+  a.section("heading", p.heading, {.doc = "compass heading, rad"});
+}
+
+class ImuDriver final : public SensorOf<lauv_msg_Imu> {
  public:
   ImuDriver(const ImuProfile& profile, const SensorSetup& setup);
 
  private:
-  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, lauv_msg_Imu& m) noexcept override;
 
   std::array<NoiseChannel, 3> gyro_;
   std::array<NoiseChannel, 3> accel_;

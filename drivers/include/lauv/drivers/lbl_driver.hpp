@@ -17,6 +17,7 @@
 
 #include "lauv/drivers/noise_model.hpp"
 #include "lauv/drivers/sampled_sensor.hpp"
+#include "lauv/msg/sensors.h"
 
 namespace lauv::drivers {
 
@@ -36,13 +37,46 @@ struct LblProfile {
   NoiseProfile range;       // m
 };
 
-class LblDriver final : public SampledSensor {
+template <class A>
+void serialize(A& a, LblBeacon& b) {
+  a.field("id", b.id, {.required = true, .doc = "as the modem knows it"});
+  a.field("position_ned", b.position_ned,
+          {.unit = "m", .required = true, .doc = "from the vehicle's NED origin"});
+}
+
+/// "" if every beacon id is given once, else which one is not.
+std::string duplicate_beacon_problem(const std::vector<LblBeacon>& beacons, std::size_t i);
+
+template <class A>
+void serialize(A& a, LblProfile& p) {
+  using model::above;
+  a.section("timing", p.timing,
+            {.required = true, .doc = "its rate is the ping rate (one beacon per ping, in turn)"});
+  a.sections("beacons", p.beacons,
+             {.required = true, .min_items = 1, .doc = "the transponders, pinged in turn"});
+  for (std::size_t i = 0; i < p.beacons.size(); ++i) {
+    const std::string key = "beacons[" + std::to_string(i) + "].id";
+    a.rule(key.c_str(), [&p, i](const auto&) { return duplicate_beacon_problem(p.beacons, i); });
+  }
+  a.field("sound_speed", p.sound_speed, {.unit = "m/s", .range = above(0)});
+  a.field("turnaround_s", p.turnaround_s,
+          {.unit = "s", .range = model::at_least(0), .doc = "transponder reply delay"});
+  a.field("min_depth_m", p.min_depth_m,
+          {.unit = "m", .doc = "no reply with the vehicle shallower (transducer in the air)"});
+  a.field("max_range_m", p.max_range_m,
+          {.unit = "m", .range = above(0), .doc = "no reply from farther"});
+  a.field("reply_loss", p.reply_loss,
+          {.range = model::kProbability, .doc = "probability that a reply is lost"});
+  a.section("range", p.range, {.doc = "one-way range, m"});
+}
+
+class LblDriver final : public SensorOf<lauv_msg_LblRange> {
  public:
-  /// `profile.beacons` must not be empty (the profile loader refuses that).
+  /// `profile.beacons` must not be empty (the profile's validation refuses that).
   LblDriver(const LblProfile& profile, const SensorSetup& setup);
 
  private:
-  std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept override;
+  std::int64_t measure(const SensorContext& ctx, lauv_msg_LblRange& m) noexcept override;
 
   LblProfile profile_;
   std::size_t next_ = 0;  // beacon of the next ping

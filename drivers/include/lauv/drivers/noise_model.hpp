@@ -11,6 +11,7 @@
 // other channel's numbers within the same sensor's stream.
 #pragma once
 
+#include "lauv/model/config_field.hpp"
 #include "lauv/model/random_stream.hpp"
 
 namespace lauv::drivers {
@@ -22,7 +23,28 @@ struct NoiseProfile {
   double bias_walk_sigma = 0.0;  // bias random walk, unit of x per √s
   double scale_factor = 0.0;     // s: output (1 + s)·x (0.001 = 0.1 %)
   double quantisation = 0.0;     // output step (resolution); 0: none
+  static constexpr const char* key_table = "noise";  // docs/drivers.md
 };
+
+/// Every key defaults to 0: an absent key is no such error term.
+template <class A>
+void serialize(A& a, NoiseProfile& n) {
+  using model::at_least;
+  a.field("white_sigma", n.white_sigma,
+          {.range = at_least(0), .doc = "σ of the white noise w, drawn per sample"});
+  a.field("bias", n.bias, {.doc = "mean of the turn-on bias b₀ (a constant offset)"});
+  a.field("bias_sigma", n.bias_sigma,
+          {.range = at_least(0), .doc = "σ of b₀ around bias, drawn once at start"});
+  a.field(
+      "bias_walk_sigma", n.bias_walk_sigma,
+      {.unit = "/√s", .range = at_least(0), .doc = "bias random walk: each sample b += σ·√Δt·n"});
+  a.field("scale_factor", n.scale_factor,
+          {.range = model::above(-1),
+           .why = "the output is (1 + s) x",
+           .doc = "s: the output is (1 + s) x (0.001 = 0.1 %)"});
+  a.field("quantisation", n.quantisation,
+          {.range = at_least(0), .doc = "output step (resolution); 0: none"});
+}
 
 class NoiseChannel {
  public:

@@ -3,46 +3,49 @@
 // its modelled latency), and the message itself, already the DDS type. The
 // loop thread fills it (step 5) and hands it through an SPSC queue to the
 // publisher thread, which writes it to DDS when its time has come. Plain data.
+//
+// Which streams there are is the catalogue's business (device_catalogue.hpp):
+// a StreamId is an index in its list, and the payload holds the message of
+// that stream. This header names no stream, so that the drivers can use it
+// and the catalogue can list the drivers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <new>
 
-#include "lauv/msg/actuators.h"
-#include "lauv/msg/sensors.h"
-#include "lauv/msg/simulation.h"
+#include "lauv/msg/header.h"
 
 namespace lauv::drivers {
 
-enum class StreamId : std::uint8_t {
-  kImu,
-  kDepth,
-  kGps,
-  kLbl,
-  kDvl,
-  kAltimeter,
-  kThrusterState,
-  kFinState,
-  kGroundTruth,
-  kClock,  // end of a tick: everything due by then has been queued before it
-};
-inline constexpr int kStreamCount = 10;
+/// Index of a stream in the catalogue's Streams (stream_id<Message>).
+using StreamId = std::uint8_t;
+
+/// Room for the largest message of the catalogue (checked there at compile time).
+inline constexpr std::size_t kMaxMessageBytes = 256;
 
 struct OutgoingSample {
-  StreamId stream = StreamId::kClock;
+  StreamId stream = 0;
   int vehicle = 0;
   std::int64_t release_ns = 0;  // sim time at which it leaves the device
-  union Message {
-    lauv_msg_Imu imu;
-    lauv_msg_DepthSensor depth;
-    lauv_msg_Gps gps;
-    lauv_msg_LblRange lbl;
-    lauv_msg_Dvl dvl;
-    lauv_msg_Altimeter altimeter;
-    lauv_msg_ThrusterState thruster;
-    lauv_msg_FinState fins;
-    lauv_msg_GroundTruth truth;
-    lauv_msg_SimClock clock;
-  } msg{};
+  /// The message of `stream`. Every message is a C struct (implicit-lifetime,
+  /// trivially copyable) that starts with its lauv_msg_Header.
+  alignas(std::max_align_t) unsigned char payload[kMaxMessageBytes]{};
+
+  template <class M>
+  M& as() noexcept {
+    static_assert(sizeof(M) <= kMaxMessageBytes && alignof(M) <= alignof(std::max_align_t));
+    return *std::launder(reinterpret_cast<M*>(payload));
+  }
+  template <class M>
+  const M& as() const noexcept {
+    static_assert(sizeof(M) <= kMaxMessageBytes && alignof(M) <= alignof(std::max_align_t));
+    return *std::launder(reinterpret_cast<const M*>(payload));
+  }
+  /// Every message's header, whatever the stream.
+  lauv_msg_Header& header() noexcept { return as<lauv_msg_Header>(); }
+  const lauv_msg_Header& header() const noexcept { return as<lauv_msg_Header>(); }
 };
 
 /// Where drivers put their samples (the daemon: an SPSC queue; tests: a vector).

@@ -1,6 +1,7 @@
 // What every simulated sensor shares: its schedule and latency (TimingModel),
 // its two seeded random streams, and the path of a sample from the truth to
-// the sink. A concrete sensor only says what it measures (measure()).
+// the sink. A concrete sensor only says what it measures (measure(), into
+// its own message type: SensorOf<Message>).
 //
 // Seeding: the measurement noise of sensor <topic> of vehicle <vehicle> draws
 // from RandomStream(derive_seed(master, hash_name("<vehicle>/<topic>"))), its
@@ -13,18 +14,26 @@
 #include <string>
 #include <string_view>
 
+#include "lauv/drivers/geodetic.hpp"
 #include "lauv/drivers/sensor_driver.hpp"
 #include "lauv/drivers/timing_model.hpp"
 #include "lauv/model/random_stream.hpp"
 
 namespace lauv::drivers {
 
-/// What every sensor is built from besides its own profile.
+/// What every sensor is built from besides its own profile. The catalogue
+/// (device_catalogue.hpp) fills in the topic and the stream of the device.
 struct SensorSetup {
   std::string vehicle_name;
   std::uint64_t master_seed = 0;
   std::int64_t tick_period_ns = 10'000'000;
+  GeodeticOrigin origin;   // the vehicle's NED origin on the Earth (the GPS needs it)
+  const char* topic = "";  // the catalogue name: topic suffix and seed name
+  StreamId stream = 0;     // the catalogue's stream id of the device
 };
+
+/// "" if a sensor's [min, max] window is not empty (max > min), else why.
+std::string range_window_problem(double min, double max, const char* min_key);
 
 /// The seed of the stream named "<vehicle>/<name>".
 std::uint64_t sensor_stream_seed(std::uint64_t master_seed, const std::string& vehicle,
@@ -35,7 +44,7 @@ class SampledSensor : public SensorDriver {
   std::string_view topic() const noexcept override { return topic_; }
   StreamId stream() const noexcept override { return stream_; }
   double rate_hz() const noexcept override { return timing_.rate_hz(); }
-  /// observe(), then, when due: measure(), draw the release, push.
+  /// observe(), then, when due: measure, draw the release, push.
   int sample(const SensorContext& ctx, SampleSink& sink) noexcept final;
 
   const TimingModel& timing() const noexcept { return timing_; }
@@ -43,17 +52,16 @@ class SampledSensor : public SensorDriver {
   std::int64_t dropped() const noexcept { return dropped_; }
 
  protected:
-  /// Throws ConfigFileError if the rate is not a whole number of ticks.
-  SampledSensor(const char* topic, StreamId stream, const TimingProfile& timing,
-                const SensorSetup& setup);
+  /// Throws std::invalid_argument if the rate is not a whole number of ticks
+  /// (the device file's validation refuses such a rate with its file and line).
+  SampledSensor(const TimingProfile& timing, const SensorSetup& setup);
 
   /// Called every tick before the schedule is checked (e.g. the GPS counts
   /// the time since the antenna surfaced).
   virtual void observe(const SensorContext& /*ctx*/) noexcept {}
-  /// Fills out.msg (header included) for the sample due at ctx's tick and
-  /// returns the sim time at which the device has it (normally
-  /// ctx.sim_time_ns; later for an acoustic reply). out.msg is zeroed.
-  virtual std::int64_t measure(const SensorContext& ctx, OutgoingSample& out) noexcept = 0;
+  /// Fills out's message (header included) for the sample due at ctx's tick
+  /// and returns the sim time at which the device has it. The payload is zeroed.
+  virtual std::int64_t measure_sample(const SensorContext& ctx, OutgoingSample& out) noexcept = 0;
 
   /// Time between two samples, s (the bias walk's integration step).
   double interval_s() const noexcept { return static_cast<double>(timing_.period_ns()) * 1e-9; }
@@ -66,6 +74,22 @@ class SampledSensor : public SensorDriver {
   model::RandomStream timing_random_;
   TimingModel timing_;
   std::int64_t dropped_ = 0;
+};
+
+/// A sensor that publishes messages of type M.
+template <class M>
+class SensorOf : public SampledSensor {
+ protected:
+  using SampledSensor::SampledSensor;
+  /// Fills `m` (zeroed; header included) for the sample due at ctx's tick and
+  /// returns the sim time at which the device has it (normally ctx.sim_time_ns;
+  /// later for an acoustic reply).
+  virtual std::int64_t measure(const SensorContext& ctx, M& m) noexcept = 0;
+
+ private:
+  std::int64_t measure_sample(const SensorContext& ctx, OutgoingSample& out) noexcept final {
+    return measure(ctx, out.as<M>());
+  }
 };
 
 }  // namespace lauv::drivers

@@ -14,7 +14,7 @@ namespace lauv::drivers {
 class SensorDriver {
  public:
   virtual ~SensorDriver() = default;
-  /// The catalogue topic it publishes ("imu", "depth", ...: dds/topics.hpp).
+  /// The catalogue name it publishes under ("imu", "depth", ...: device_catalogue.hpp).
   virtual std::string_view topic() const noexcept = 0;
   virtual StreamId stream() const noexcept = 0;
   /// Nominal output rate, Hz (the configured rate rounded to whole ticks).

@@ -2,9 +2,9 @@
 //
 // Schedule: a device samples every `period_ticks` ticks, starting at tick
 // `phase_ticks` (so that devices of the same rate can be spread over the
-// ticks). The rate must give a whole number of ticks: a rate that does not
-// (3 Hz at 100 Hz) is refused with a ConfigFileError at the rate's key,
-// rather than silently rounded, because a rounded rate is a different device.
+// ticks). The rate must give a whole number of ticks (platform/tick_rate.hpp):
+// a rate that does not (3 Hz at 100 Hz) is refused by the device file's
+// validation at the rate's key, rather than silently rounded.
 //
 // Release: sample time + latency, latency = constant part + jitter drawn
 // from the device's own stream (none, normal truncated at zero, uniform,
@@ -18,35 +18,31 @@
 #include <string>
 #include <vector>
 
+#include "lauv/model/config_field.hpp"
 #include "lauv/model/random_stream.hpp"
 
 namespace lauv::drivers {
 
-/// Where a value came from, for errors found after parsing.
-struct ConfigLocation {
-  std::string file;
-  int line = 0;
-  std::string key;
-};
-
-/// A latency distribution measured on the real device. The file is text, one
-/// bin per line: `latency_us count [count ...]`, whitespace separated; further
-/// count columns are added (cyclictest -h prints one per thread, and this
-/// format reads its output as is); blank lines and lines starting with '#'
-/// are ignored (cyclictest's summary lines start with '#'). Latencies are
-/// ≥ 0 and strictly increasing, counts are whole numbers ≥ 0, at least one
-/// count is > 0. A draw returns one of the bin latencies with probability
-/// count / total.
-struct LatencyHistogram {
+/// A latency distribution measured on the real device, read from a
+/// histogram file. The file is text, one bin per line: `latency_us count
+/// [count ...]`, whitespace separated; further count columns are added
+/// (cyclictest -h prints one per thread, and this format reads its output as
+/// is); blank lines and lines starting with '#' are ignored (cyclictest's
+/// summary lines start with '#'). Latencies are >= 0 and strictly
+/// increasing, counts are whole numbers >= 0, at least one count is > 0. A
+/// draw returns one of the bin latencies with probability count / total.
+/// (Not to be confused with platform::LatencyHistogram, which measures.)
+struct LatencyDistribution {
   std::vector<double> latency_s;          // bin latencies, ascending
   std::vector<std::uint64_t> cumulative;  // counts of bins 0..i
   std::uint64_t total() const noexcept { return cumulative.empty() ? 0 : cumulative.back(); }
 };
 
 /// Reads a histogram file; a ConfigFileError naming the file and the line.
-LatencyHistogram load_latency_histogram(const std::filesystem::path& path);
+LatencyDistribution load_latency_distribution(const std::filesystem::path& path);
 
 enum class JitterKind { kNone, kNormal, kUniform, kExponential, kHistogram };
+const char* to_string(JitterKind k) noexcept;
 
 struct TimingProfile {
   double rate_hz = 1.0;
@@ -56,15 +52,84 @@ struct TimingProfile {
   /// normal: σ (the total latency is resampled until ≥ 0); uniform: width,
   /// jitter in [0, width); exponential: mean. Unused for none and histogram.
   double jitter_s = 0.0;
-  LatencyHistogram histogram;    // jitter: histogram (added to latency_s)
-  double dropout = 0.0;          // probability that a sample is lost, [0, 1]
-  ConfigLocation rate_location;  // the rate's key, for the whole-ticks check
+  std::filesystem::path histogram_file;               // jitter: histogram
+  LatencyDistribution histogram;                      // its contents (added to latency_s)
+  double dropout = 0.0;                               // probability that a sample is lost, [0, 1]
+  static constexpr const char* key_table = "timing";  // docs/drivers.md
 };
 
-/// Ticks between samples at `rate_hz`, or a ConfigFileError at `where` if
-/// the rate is not positive, faster than the tick or not a whole number of ticks.
-std::int64_t ticks_per_sample(double rate_hz, std::int64_t tick_period_ns,
-                              const ConfigLocation& where);
+/// The histogram file as a nested file of the device file.
+LatencyDistribution read_latency_distribution(const std::filesystem::path& path,
+                                              model::ConfigOrigin& origin);
+inline void validate_latency_distribution(const LatencyDistribution&, const model::ConfigOrigin&,
+                                          const model::ValidationContext&) {}  // checked on reading
+inline constexpr model::NestedFile<LatencyDistribution> kLatencyDistributionFile{
+    read_latency_distribution, validate_latency_distribution};
+
+/// "" if phase_ticks is within the period of `rate_hz` on ticks of `tick_ns`.
+std::string phase_problem(double rate_hz, std::int64_t phase_ticks, std::int64_t tick_ns);
+
+template <class A>
+void serialize(A& a, TimingProfile& t) {
+  using model::above;
+  using model::at_least;
+  a.field("rate_hz", t.rate_hz,
+          {.unit = "Hz",
+           .range = above(0),
+           .required = true,
+           .whole_ticks = true,
+           .either = "period_s",
+           .doc = "output rate"});
+  a.field("period_s", t.rate_hz,
+          {.unit = "s",
+           .range = above(0),
+           .reciprocal = true,
+           .required = true,
+           .whole_ticks = true,
+           .either = "rate_hz",
+           .doc = "or its period"});
+  a.field("phase_ticks", t.phase_ticks,
+          {.unit = "ticks",
+           .range = at_least(0),
+           .doc = "first sample at this tick, then every period: spreads the load"});
+  a.rule("phase_ticks", [&](const model::ValidationContext& c) {
+    return phase_problem(t.rate_hz, t.phase_ticks, c.tick_period_ns);
+  });
+  a.field("latency_s", t.latency_s,
+          {.unit = "s", .range = at_least(0), .doc = "constant part of the latency"});
+  a.choice("jitter", t.jitter,
+           {{"none", JitterKind::kNone},
+            {"normal", JitterKind::kNormal},
+            {"uniform", JitterKind::kUniform},
+            {"exponential", JitterKind::kExponential},
+            {"histogram", JitterKind::kHistogram}},
+           {.doc = "the latency's random part"});
+  a.field("jitter_s", t.jitter_s,
+          {.unit = "s",
+           .range = at_least(0),
+           .doc = "normal: σ (total truncated at 0); uniform: width; exponential: mean"});
+  a.rule("jitter_s", [&, given = a.given("jitter_s")](const auto&) -> std::string {
+    if (!given || t.jitter == JitterKind::kNormal || t.jitter == JitterKind::kUniform ||
+        t.jitter == JitterKind::kExponential)
+      return "";
+    return std::string("is for jitter normal, uniform or exponential (jitter is ") +
+           to_string(t.jitter) + ")";
+  });
+  a.file(
+      "histogram", t.histogram_file, t.histogram, kLatencyDistributionFile,
+      {.what = "latency histogram",
+       .doc =
+           "for jitter histogram: `latency_us count...` (cyclictest -h), relative to this file"});
+  a.rule("histogram", [&](const auto&) -> std::string {
+    if (t.jitter == JitterKind::kHistogram && t.histogram_file.empty())
+      return "jitter histogram needs a histogram file";
+    if (t.jitter != JitterKind::kHistogram && !t.histogram_file.empty())
+      return std::string("is for jitter: histogram (jitter is ") + to_string(t.jitter) + ")";
+    return "";
+  });
+  a.field("dropout", t.dropout,
+          {.range = model::kProbability, .doc = "probability that a sample is lost"});
+}
 
 class TimingModel {
  public:
@@ -73,7 +138,8 @@ class TimingModel {
     std::int64_t release_ns = 0;
   };
 
-  /// Throws ConfigFileError if the rate is not a whole number of ticks.
+  /// Throws std::invalid_argument if the rate is not a whole number of
+  /// ticks (a validated profile's is).
   TimingModel(const TimingProfile& profile, std::int64_t tick_period_ns);
 
   std::int64_t period_ticks() const noexcept { return period_ticks_; }

@@ -1,6 +1,6 @@
-// The simulated sensors of one vehicle, built from its device profile, in a
-// fixed order (imu, depth, gps, lbl, dvl, altimeter; absent ones skipped),
-// so that the samples of a tick are always queued in the same order. The
+// The simulated sensors of one vehicle, built from its device profile in the
+// catalogue's order (device_catalogue.hpp; absent ones skipped), so that the
+// samples of a tick are always queued in the same order. The
 // daemon builds one per vehicle at start-up and calls sample() after every
 // tick's step on the loop thread.
 #pragma once
@@ -19,8 +19,8 @@ namespace lauv::drivers {
 
 class VehicleSensors {
  public:
-  /// Throws model::ConfigFileError (at the rate's key in the device file) if a
-  /// rate is not a whole number of `tick_period`s.
+  /// Throws std::invalid_argument if a rate is not a whole number of
+  /// `tick_period`s (a validated device file's rates are).
   VehicleSensors(const DeviceProfile& profile, int vehicle_index, std::string vehicle_name,
                  const GeodeticOrigin& origin, std::uint64_t master_seed,
                  platform::Duration tick_period);

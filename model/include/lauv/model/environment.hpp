@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 
+#include "lauv/model/config_field.hpp"
 #include "lauv/model/random_stream.hpp"
 #include "lauv/model/types.hpp"
 
@@ -24,6 +26,30 @@ struct EnvironmentParams {
   /// Depth of the flat seabed (m, positive down); infinity means none.
   double seabed_depth = std::numeric_limits<double>::infinity();
 };
+
+template <class A>
+void serialize(A& a, CurrentParams& c) {
+  a.field("mean_ned", c.mean_ned, {.unit = "m/s", .doc = "constant current, NED"});
+  a.rule("mean_ned", [&](const auto&) -> std::string {
+    return c.mean_ned.norm() < 10.0 ? "" : "must be under 10 m/s";
+  });
+  a.field("sigma", c.sigma,
+          {.unit = "m/s",
+           .range = between(0, 5),
+           .doc = "Gauss–Markov variation per axis (0: constant)"});
+  a.field("time_constant", c.time_constant,
+          {.unit = "s", .range = above(0), .doc = "of the variation"});
+}
+
+template <class A>
+void serialize(A& a, EnvironmentParams& e) {
+  a.section("current", e.current);
+  a.field("seabed_depth", e.seabed_depth,
+          {.unit = "m",
+           .range = above(0),
+           .infinity = true,
+           .doc = "flat seabed below the surface (.inf: none)"});
+}
 
 class OceanCurrent {
  public:

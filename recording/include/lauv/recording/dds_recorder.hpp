@@ -43,9 +43,11 @@ struct RecordedTopic {
   const dds::TopicSpec* spec = nullptr;
 };
 
-/// Every topic of the catalogue: the per-vehicle ones for each of `vehicles`,
-/// the daemon-wide ones once ("record everything" for --record).
-std::vector<RecordedTopic> catalogue_topics(std::span<const std::string> vehicles);
+/// Every topic of `catalogue` (the daemon passes the topic catalogue,
+/// drivers/topic_catalogue.hpp): the per-vehicle ones for each of
+/// `vehicles`, the daemon-wide ones once ("record everything" for --record).
+std::vector<RecordedTopic> catalogue_topics(std::span<const dds::TopicSpec> catalogue,
+                                            std::span<const std::string> vehicles);
 
 struct DdsRecorderOptions {
   /// The open chunk is written and fflush()ed at least this often.

@@ -1,0 +1,65 @@
+#include "lauv/drivers/topic_catalogue.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace lauv::drivers {
+namespace {
+
+using dds::Direction;
+using dds::StreamKind;
+using dds::topic_spec;
+
+// Every catalogue type starts with its Header (topic_catalogue.hpp): code that
+// handles samples without knowing their type reads it at offset 0.
+template <class M>
+dds::TopicSpec checked(const char* name, StreamKind kind, Direction direction, bool per_vehicle) {
+  static_assert(offsetof(M, header) == 0, "a catalogue type does not start with its Header");
+  return topic_spec<M>(name, kind, direction, per_vehicle);
+}
+
+std::vector<dds::TopicSpec> make_catalogue() {
+  std::vector<dds::TopicSpec> c;
+  for_each_type(Devices{}, [&]<class D>(std::type_identity<D>) {
+    c.push_back(checked<typename D::Message>(D::name, StreamKind::kSensor,
+                                             Direction::kDaemonPublishes, true));
+  });
+  c.push_back(checked<lauv_msg_ThrusterCommand>(topic::kThrusterCommand, StreamKind::kCommand,
+                                                Direction::kDaemonSubscribes, true));
+  c.push_back(checked<lauv_msg_FinCommand>(topic::kFinCommand, StreamKind::kCommand,
+                                           Direction::kDaemonSubscribes, true));
+  for_each_type(SimulatorStreams{}, [&]<class S>(std::type_identity<S>) {
+    // The clock is latched: a late joiner sees the time at once.
+    const StreamKind kind = S::per_vehicle ? StreamKind::kSensor : StreamKind::kLatched;
+    c.push_back(
+        checked<typename S::Message>(S::name, kind, Direction::kDaemonPublishes, S::per_vehicle));
+  });
+  c.push_back(checked<lauv_msg_LockstepAck>(topic::kLockstepAck, StreamKind::kProtocol,
+                                            Direction::kDaemonSubscribes, false));
+  c.push_back(checked<lauv_msg_DaemonTelemetry>(topic::kTelemetry, StreamKind::kLatched,
+                                                Direction::kDaemonPublishes, false));
+  c.push_back(checked<lauv_msg_Abort>(topic::kAbort, StreamKind::kLatched,
+                                      Direction::kDaemonSubscribes, true));
+  return c;
+}
+
+const std::vector<dds::TopicSpec>& catalogue() {
+  static const std::vector<dds::TopicSpec> c = make_catalogue();
+  return c;
+}
+
+}  // namespace
+
+std::span<const dds::TopicSpec> topic_catalogue() {
+  return catalogue();
+}
+
+const dds::TopicSpec* find_topic(std::string_view name) {
+  for (const dds::TopicSpec& s : catalogue()) {
+    if (name == s.name)
+      return &s;
+  }
+  return nullptr;
+}
+
+}  // namespace lauv::drivers
