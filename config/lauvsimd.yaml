@@ -33,6 +33,12 @@ environment:
     time_constant: 300.0       # s
   seabed_depth: 40.0           # m below the surface (.inf: none); a solid bottom only with
                                # world.seabed_collision: true (the DVL and altimeter drivers will range to it)
+  # water_column:              # temperature and salinity against depth, for the CTD; linear
+  #   - {depth: 0.0, temperature: 18.0, salinity: 35.70}   # between the points, constant beyond.
+  #   - {depth: 10.0, temperature: 17.8, salinity: 35.70}  # The default (these points): a 10 m
+  #   - {depth: 20.0, temperature: 14.5, salinity: 35.75}  # mixed layer, a thermocline to 30 m;
+  #   - {depth: 30.0, temperature: 13.5, salinity: 35.80}  # an assumption, not a measured cast
+  #   - {depth: 100.0, temperature: 13.0, salinity: 35.85}
 
 vehicles:
   - name: lauv_1                     # letters, digits and _: it names the DDS topics

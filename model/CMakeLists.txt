@@ -11,6 +11,7 @@ add_library(lauv_model
   src/random_stream.cpp
   src/actuator_dynamics.cpp
   src/environment.cpp
+  src/seawater.cpp
   src/rk4_integrator.cpp
   src/ode_coupling.cpp
   src/world.cpp

@@ -152,6 +152,26 @@ altimeter:                    # Imagenex 852 class echo sounder, beam along body
     white_sigma: 0.02
     quantisation: 0.01        # range resolution
 
+ctd:                          # RBR XR-620 CTD (LSTS DUNE: Sensors.XR620CTD, 19200 baud serial), at the CB
+  timing:
+    rate_hz: 5                # the XR-620 samples at up to 6 Hz (DUNE's own CTD simulator runs at 6 Hz);
+                              # 6 Hz is not a whole number of 100 Hz ticks, 5 Hz is
+    phase_ticks: 11
+    latency_s: 0.025          # a sample line of about 40 bytes takes 21 ms at 19200 baud, plus conversion
+    jitter: uniform
+    jitter_s: 0.005
+    dropout: 0.0
+  conductivity:               # S/m
+    white_sigma: 0.0001       # our assumption: a tenth of the accuracy, sample to sample
+    bias_sigma: 0.0003        # +-0.003 mS/cm accuracy of RBR's inductive cell (RBR product page)
+  temperature:                # degrees C
+    white_sigma: 0.0005       # our assumption
+    bias_sigma: 0.002         # +-0.002 C, the accuracy quoted for RBR's marine thermistor
+  pressure:                   # Pa
+    white_sigma: 20.0         # our assumption, as the depth sensor's
+    bias_sigma: 1000.0        # +-0.05 %FS of a 20 bar range
+  atmospheric_pressure_pa: 101325.0  # also what the driver subtracts
+
 actuators:                    # the actuator drivers (thruster, fins)
   command_timeout_s: 0.5      # no command for this long: the failsafe stops the thruster and
                               # centres the fins; 0: no failsafe

@@ -19,4 +19,27 @@ void OceanCurrent::step(double dt) {
 Environment::Environment(const EnvironmentParams& params, std::uint64_t seed)
     : params_(params), current_(params.current, seed) {}
 
+WaterPoint Environment::water_at(double depth) const noexcept {
+  const std::vector<WaterPoint>& p = params_.water_column.points;
+  if (p.empty())
+    return {depth, 0.0, 0.0};
+  if (!(depth > p.front().depth))  // NaN too: the surface value
+    return {depth, p.front().temperature, p.front().salinity};
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (depth <= p[i].depth) {
+      const double f = (depth - p[i - 1].depth) / (p[i].depth - p[i - 1].depth);
+      return {depth, p[i - 1].temperature + f * (p[i].temperature - p[i - 1].temperature),
+              p[i - 1].salinity + f * (p[i].salinity - p[i - 1].salinity)};
+    }
+  }
+  return {depth, p.back().temperature, p.back().salinity};
+}
+
+std::string water_column_problem(const WaterColumnParams& w, std::size_t i) {
+  if (i == 0 || i >= w.points.size() || w.points[i].depth > w.points[i - 1].depth)
+    return "";
+  return "the points must be in increasing depth: " + std::to_string(w.points[i].depth) +
+         " m follows " + std::to_string(w.points[i - 1].depth) + " m";
+}
+
 }  // namespace lauv::model

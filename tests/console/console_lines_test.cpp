@@ -55,6 +55,27 @@ class ConsoleLines : public ::testing::Test {
   TestDir dir_;
 };
 
+// On the daemon's own domain (as beside `make run`) the console shows every
+// stream the vehicle publishes, the CTD's temperature and salinity among them
+// (the default water column: 18 °C and 35.70 at the surface).
+TEST_F(ConsoleLines, ShowsTheCtdOnTheDaemonsDomain) {
+  constexpr int kDomain = 184;
+  auto d = start_shore_daemon(dir_, shore_daemon_text(kDomain));
+  auto c = start_console({"--lines", "--domain", std::to_string(kDomain)}, "console-ctd");
+  ASSERT_TRUE(eventually(
+      [&] {
+        Fields f = last_line(c->out());
+        return f["vehicle"] == "lauv_1" && f["temp"] != "-" && !f["temp"].empty();
+      },
+      30s))
+      << c->out() << c->err();
+  const Fields f = last_line(c->out());
+  EXPECT_NEAR(std::stod(f.at("temp")), 18.0, 0.1) << c->out();
+  EXPECT_NEAR(std::stod(f.at("sal")), 35.70, 0.05) << c->out();
+  kill_and_reap(*c);
+  stop_and_expect_exit_0(*d);
+}
+
 // A killed console leaves the daemon and the bridge running and a new one
 // picks the view up; a killed bridge turns the running console's streams
 // stale, and a new bridge makes them fresh again, with nothing restarted on

@@ -162,6 +162,33 @@ TEST(DetailLines, ShowValuesNoDataAndStale) {
   EXPECT_NE(old.text.find("STALE 6.0 s"), std::string::npos) << old.text;
 }
 
+TEST(DetailLines, TheCtdShowsTemperatureSalinityAndItsStaleness) {
+  VehicleView v;
+  v.name = "lauv_1";
+  const StalePolicy p;
+  auto ctd_line = [](const std::vector<TextLine>& lines) {
+    for (const TextLine& l : lines)
+      if (l.text.rfind("CTD", 0) == 0)
+        return l;
+    return TextLine{"(no CTD line)", false};
+  };
+  EXPECT_EQ(ctd_line(detail_lines(v, t0, p)).text, "CTD        no data");
+  auto c = named<lauv_msg_Ctd>("lauv_1", 3.0);
+  c.temperature = 14.25;
+  c.salinity = 35.712;
+  c.conductivity = 4.2101;
+  c.sound_speed = 1503.4;
+  v.apply(c, t0);
+  const TextLine line = ctd_line(detail_lines(v, t0 + 100ms, p));
+  EXPECT_NE(line.text.find("14.250 °C"), std::string::npos) << line.text;
+  EXPECT_NE(line.text.find("salinity 35.712"), std::string::npos) << line.text;
+  EXPECT_NE(line.text.find("sound 1503.4 m/s"), std::string::npos) << line.text;
+  EXPECT_FALSE(line.stale);
+  EXPECT_NE(update_line(v, t0 + 100ms, p).find(" temp=14.250 sal=35.712 "), std::string::npos);
+  EXPECT_TRUE(ctd_line(detail_lines(v, t0 + 6s, p)).stale);
+  EXPECT_EQ(v.stale_streams(t0 + 6s, p), "ctd");
+}
+
 TEST(UpdateLine, KeyValuesWithDashForNeverReceivedAndTheStaleStreams) {
   VehicleView v;
   v.name = "lauv_1";

@@ -437,6 +437,73 @@ TEST_F(LauvsimdDds, RunsWithTheShippedVehicleLocalProfile) {
   stop_and_expect_exit_0(*d);
 }
 
+// The CTD on the bus and in the recording, measuring the configured water
+// column: a column with a steep gradient (20 °C at the surface to 10 °C at
+// 2.5 m, salinity 34 to 36) and the dive above, so the samples span the
+// gradient. Each sample's temperature is the column's at the truth's depth of
+// the same tick within 5 σ of the shipped temperature channel (bias σ 0.002,
+// white σ 0.0005 °C); its salinity, derived by the driver from the noisy
+// conductivity, temperature and pressure, within 0.05 (a conductivity error of
+// 0.0003 S/m is about 0.003 of salinity).
+TEST_F(LauvsimdDds, CtdMeasuresTheConfiguredWaterColumn) {
+  constexpr int kDomain = 108;
+  dds::Participant p(test_domain(kDomain));
+  Collector<lauv_msg_Ctd> ctd(p, "lauv_1/ctd");
+  Collector<lauv_msg_GroundTruth> truth(p, "lauv_1/truth");
+  std::string text = set_key(config(kDomain, 10.0), "  truth_rate_hz:", "100");
+  text = replace_once(text, "  seabed_depth: 40.0",
+                      "  seabed_depth: 40.0\n"
+                      "  water_column:\n"
+                      "    - {depth: 0.0, temperature: 20.0, salinity: 34.0}\n"
+                      "    - {depth: 2.5, temperature: 10.0, salinity: 36.0}\n");
+  const auto file = dir_ / "ctd.mcap";
+  auto d = start(text, {"--scenario", dir_.write("dive.yaml", kDiveAndSurface).string(),
+                        "--duration", "20", "--record", file.string()});
+  const auto s = d->wait(60s);
+  ASSERT_TRUE(s && s->exited && s->code == 0) << d->err();
+  std::this_thread::sleep_for(200ms);
+
+  std::map<std::int64_t, double> depth_at;
+  for (const auto& t : truth.samples())
+    depth_at[t.header.sim_time_ns] = t.position[2];
+  auto column = [](double z, double top, double bottom) {
+    const double f = std::clamp(z / 2.5, 0.0, 1.0);
+    return top + f * (bottom - top);
+  };
+  const double t_tolerance = 5.0 * std::hypot(0.002, 0.0005);
+  double coldest = 100.0, warmest = -100.0;
+  std::size_t compared = 0;
+  for (const auto& c : ctd.samples()) {
+    const auto it = depth_at.find(c.header.sim_time_ns);
+    if (it == depth_at.end() || it->second <= 0.0)
+      continue;  // no truth for that tick, or the CTD above the water
+    ++compared;
+    const double z = it->second;
+    EXPECT_NEAR(c.temperature, column(z, 20.0, 10.0), t_tolerance) << "at " << z << " m";
+    EXPECT_NEAR(c.salinity, column(z, 34.0, 36.0), 0.05) << "at " << z << " m";
+    EXPECT_GT(c.conductivity, 3.0);  // S/m: sea water
+    EXPECT_NEAR(c.sound_speed, 1500.0, 30.0);
+    coldest = std::min(coldest, c.temperature);
+    warmest = std::max(warmest, c.temperature);
+  }
+  EXPECT_GT(compared, 50u);              // 5 Hz for most of 20 s
+  EXPECT_GT(warmest - coldest, 5.0);     // the dive crossed the gradient
+  expect_rate(ctd.samples(), 5, "ctd");  // config/devices/lauv.yaml
+
+  const recording::McapReadResult r = recording::read_mcap(file);
+  ASSERT_EQ(r.status, recording::McapStatus::kClosed) << r.reason;
+  std::uint64_t recorded = 0;
+  for (const auto& c : r.channels) {
+    if (c.topic == "lauv_1/ctd") {
+      recorded = c.message_count;
+      const recording::McapSchemaInfo* schema = r.schema(c.schema_id);
+      ASSERT_NE(schema, nullptr);
+      EXPECT_EQ(schema->name, "lauv::msg::Ctd");
+    }
+  }
+  EXPECT_EQ(recorded, 100u);  // 20 s at 5 Hz
+}
+
 // SIGKILL while recording: the file is readable up to its last flushed chunk.
 TEST_F(LauvsimdDds, AKilledDaemonLeavesAReadableRecording) {
   constexpr int kDomain = 106;

@@ -212,7 +212,7 @@ struct CountingSink final : drivers::SampleSink {
 
 // One second of the default LAUV: each device's samples at the rate its
 // device file gives (config/devices/lauv.yaml: IMU 50 Hz, depth 10 Hz, GPS
-// 1 Hz, DVL and altimeter 5 Hz, actuator feedback 10 Hz), ground truth at
+// 1 Hz, DVL, altimeter and CTD 5 Hz, actuator feedback 10 Hz), ground truth at
 // dds.truth_rate_hz (10 Hz) and one clock mark per tick. GPS and DVL publish
 // invalid samples too, as the real devices do; the LBL replies depend on
 // the geometry and are not counted here.
@@ -228,6 +228,7 @@ TEST_F(SimulationStep, DriversQueueTheirSamplesAtTheirRates) {
   EXPECT_EQ(sink.count[stream_id<lauv_msg_Gps>], 1);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_Dvl>], 5);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_Altimeter>], 5);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_Ctd>], 5);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_ThrusterState>], 10);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_FinState>], 10);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_GroundTruth>], 10);

@@ -119,7 +119,8 @@ TEST_F(DeviceProfileTest, ShippedFileHasEveryDevice) {
   std::vector<std::string> topics;
   for (const auto& d : sensors.drivers())
     topics.emplace_back(d->topic());
-  EXPECT_EQ(topics, (std::vector<std::string>{"imu", "depth", "gps", "lbl", "dvl", "altimeter"}));
+  EXPECT_EQ(topics,
+            (std::vector<std::string>{"imu", "depth", "gps", "lbl", "dvl", "altimeter", "ctd"}));
 }
 
 TEST_F(DeviceProfileTest, AbsentSectionsAreNotSimulated) {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "lauv/drivers/device_catalogue.hpp"
+#include "lauv/model/seawater.hpp"
 #include "sensor_test_support.hpp"
 
 namespace lauv::drivers {
@@ -385,6 +386,65 @@ TEST(AltimeterDriver, ValidWithinItsBeamRange) {
   EXPECT_FALSE(one(alt, truth, 30).as<lauv_msg_Altimeter>().valid);
   Truth open_water;
   EXPECT_FALSE(one(alt, open_water, 40).as<lauv_msg_Altimeter>().valid);
+}
+
+}  // namespace
+}  // namespace lauv::drivers
+
+// --- CTD ---------------------------------------------------------------------
+
+namespace lauv::drivers {
+namespace {
+
+// A truth whose water column goes from 20 °C, 34 at 0 m to 10 °C, 36 at 10 m.
+Truth column_truth(double depth) {
+  Truth truth;
+  model::EnvironmentParams e;
+  e.water_column.points = {{0.0, 20.0, 34.0}, {10.0, 10.0, 36.0}};
+  truth.environment = model::Environment(e, 0);
+  truth.state.position.z() = depth;
+  return truth;
+}
+
+// With noise off the CTD reads the column at its depth: the temperature
+// exactly, the salinity through PSS-78 and back, the hydrostatic pressure.
+TEST(CtdDriver, MeasuresTheWaterColumnAtItsDepth) {
+  CtdProfile p;
+  p.timing = rate(5.0);
+  CtdDriver ctd(p, setup<devices::Ctd>());
+  const lauv_msg_Ctd m = one(ctd, column_truth(4.0)).as<lauv_msg_Ctd>();
+  EXPECT_DOUBLE_EQ(m.temperature, 16.0);
+  EXPECT_NEAR(m.salinity, 34.8, 1e-9);
+  EXPECT_NEAR(m.pressure, 101325.0 + kRho * kG * 4.0, 1e-9);
+  EXPECT_NEAR(m.conductivity, model::seawater::conductivity(34.8, 16.0, kRho * kG * 4.0 * 1e-4),
+              1e-12);
+  EXPECT_NEAR(m.sound_speed, model::seawater::sound_speed(16.0, 34.8, 4.0), 1e-9);
+  EXPECT_EQ(ctd.topic(), "ctd");
+  EXPECT_EQ(ctd.stream(), stream_id<lauv_msg_Ctd>);
+}
+
+TEST(CtdDriver, AboveTheWaterThereIsNoConductivity) {
+  CtdProfile p;
+  p.timing = rate(5.0);
+  CtdDriver ctd(p, setup<devices::Ctd>());
+  const lauv_msg_Ctd m = one(ctd, column_truth(-0.3)).as<lauv_msg_Ctd>();
+  EXPECT_EQ(m.conductivity, 0.0);
+  EXPECT_NEAR(m.pressure, 101325.0, 1e-9);
+  EXPECT_LT(m.salinity, 0.1);
+}
+
+// The driver derives the salinity from the measured conductivity, so a
+// conductivity bias shows in the salinity (here +0.01 S/m: about +0.1).
+TEST(CtdDriver, SalinityIsDerivedFromTheMeasuredConductivity) {
+  CtdProfile p;
+  p.timing = rate(5.0);
+  p.conductivity.bias = 0.01;
+  CtdDriver ctd(p, setup<devices::Ctd>());
+  const lauv_msg_Ctd m = one(ctd, column_truth(4.0)).as<lauv_msg_Ctd>();
+  const double p_dbar = kRho * kG * 4.0 * 1e-4;
+  EXPECT_NEAR(m.salinity, model::seawater::salinity(m.conductivity, 16.0, p_dbar), 1e-12);
+  EXPECT_GT(m.salinity - 34.8, 0.05);
+  EXPECT_LT(m.salinity - 34.8, 0.2);
 }
 
 }  // namespace

@@ -61,5 +61,25 @@ TEST(Environment, SurfaceSeabedAndAltitude) {
   EXPECT_DOUBLE_EQ(e.altitude(12.5), 17.5);
 }
 
+TEST(WaterColumn, LinearBetweenThePointsAndConstantBeyond) {
+  EnvironmentParams p;
+  p.water_column.points = {{2.0, 20.0, 34.0}, {12.0, 10.0, 36.0}, {22.0, 10.0, 37.0}};
+  const Environment env(p, 0);
+  EXPECT_EQ(env.water_at(0.0).temperature, 20.0);  // above the first point
+  EXPECT_EQ(env.water_at(2.0).temperature, 20.0);
+  EXPECT_DOUBLE_EQ(env.water_at(7.0).temperature, 15.0);
+  EXPECT_DOUBLE_EQ(env.water_at(7.0).salinity, 35.0);
+  EXPECT_DOUBLE_EQ(env.water_at(17.0).salinity, 36.5);
+  EXPECT_EQ(env.water_at(500.0).temperature, 10.0);  // below the last
+  EXPECT_EQ(env.water_at(500.0).salinity, 37.0);
+  EXPECT_EQ(env.water_at(std::nan("")).temperature, 20.0);
+}
+
+TEST(WaterColumn, TheDefaultHasAThermocline) {
+  const Environment env(EnvironmentParams{}, 0);
+  EXPECT_GT(env.water_at(0.0).temperature - env.water_at(40.0).temperature, 3.0);
+  EXPECT_NEAR(env.water_at(5.0).temperature, env.water_at(0.0).temperature, 0.5);  // mixed layer
+}
+
 }  // namespace
 }  // namespace lauv::model

@@ -16,6 +16,7 @@ struct ShoreSubscriber::VehicleReaders {
         gps(p, dds::vehicle_topic(v, devices::Gps::name), dds::StreamKind::kSensor),
         dvl(p, dds::vehicle_topic(v, devices::Dvl::name), dds::StreamKind::kSensor),
         lbl(p, dds::vehicle_topic(v, devices::Lbl::name), dds::StreamKind::kSensor),
+        ctd(p, dds::vehicle_topic(v, devices::Ctd::name), dds::StreamKind::kSensor),
         thruster(p, dds::vehicle_topic(v, topic::kThrusterState), dds::StreamKind::kSensor),
         fins(p, dds::vehicle_topic(v, topic::kFinState), dds::StreamKind::kSensor) {}
 
@@ -24,6 +25,7 @@ struct ShoreSubscriber::VehicleReaders {
   dds::Reader<lauv_msg_Gps> gps;
   dds::Reader<lauv_msg_Dvl> dvl;
   dds::Reader<lauv_msg_LblRange> lbl;
+  dds::Reader<lauv_msg_Ctd> ctd;
   dds::Reader<lauv_msg_ThrusterState> thruster;
   dds::Reader<lauv_msg_FinState> fins;
 };
@@ -114,6 +116,7 @@ std::size_t ShoreSubscriber::poll(ViewSet& views, Clock::time_point now) {
     n += drain(r->gps, into);
     n += drain(r->dvl, into);
     n += drain(r->lbl, into);
+    n += drain(r->ctd, into);
     n += drain(r->thruster, into);
     n += drain(r->fins, into);
   }

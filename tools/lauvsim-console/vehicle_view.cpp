@@ -30,6 +30,9 @@ void VehicleView::apply(const lauv_msg_Gps& m, Clock::time_point now) {
 void VehicleView::apply(const lauv_msg_Dvl& m, Clock::time_point now) {
   note(dvl, m, now);
 }
+void VehicleView::apply(const lauv_msg_Ctd& m, Clock::time_point now) {
+  note(ctd, m, now);
+}
 void VehicleView::apply(const lauv_msg_LblRange& m, Clock::time_point now) {
   if (lbl.count(m.beacon_id) == 0 && lbl.size() >= kMaxBeacons) {
     ++beacons_refused;
@@ -68,6 +71,7 @@ double VehicleView::sim_time_s() const noexcept {
   newest(depth);
   newest(gps);
   newest(dvl);
+  newest(ctd);
   newest(thruster);
   newest(fins);
   for (const auto& [id, l] : lbl)
@@ -85,6 +89,7 @@ std::string VehicleView::stale_streams(Clock::time_point now, const StalePolicy&
   check(depth, "depth");
   check(gps, "gps");
   check(dvl, "dvl");
+  check(ctd, "ctd");
   for (const auto& [id, l] : lbl)
     if (lbl_stale(id, now, p))
       out += (out.empty() ? "lbl" : ",lbl") + std::to_string(id);

@@ -70,6 +70,7 @@ struct VehicleView {
   Latest<lauv_msg_DepthSensor> depth;
   Latest<lauv_msg_Gps> gps;
   Latest<lauv_msg_Dvl> dvl;
+  Latest<lauv_msg_Ctd> ctd;
   std::map<std::uint32_t, Latest<lauv_msg_LblRange>> lbl;  // by beacon id
   Latest<lauv_msg_LblRange> lbl_any;  // the newest of any beacon: the stream's rhythm
   Latest<lauv_msg_ThrusterState> thruster;
@@ -83,6 +84,7 @@ struct VehicleView {
   void apply(const lauv_msg_DepthSensor& m, Clock::time_point now);
   void apply(const lauv_msg_Gps& m, Clock::time_point now);
   void apply(const lauv_msg_Dvl& m, Clock::time_point now);
+  void apply(const lauv_msg_Ctd& m, Clock::time_point now);
   void apply(const lauv_msg_LblRange& m, Clock::time_point now);
   void apply(const lauv_msg_ThrusterState& m, Clock::time_point now);
   void apply(const lauv_msg_FinState& m, Clock::time_point now);

@@ -109,6 +109,10 @@ std::vector<TextLine> detail_lines(const VehicleView& v, Clock::time_point now,
   out.push_back(line("DVL", v.dvl, now, p,
                      d.bottom_lock ? fmt::format("bottom lock, altitude {:.1f} m", d.altitude)
                                    : std::string("no bottom lock")));
+  const auto& c = v.ctd.msg;
+  out.push_back(line("CTD", v.ctd, now, p,
+                     fmt::format("{:.3f} °C  salinity {:.3f}  {:.4f} S/m  sound {:.1f} m/s",
+                                 c.temperature, c.salinity, c.conductivity, c.sound_speed)));
   if (v.lbl.empty())
     out.push_back({fmt::format("{:<10} no data", "LBL"), false});
   for (const auto& [id, l] : v.lbl) {
@@ -144,7 +148,8 @@ std::string update_line(const VehicleView& v, Clock::time_point now, const Stale
   const std::string stale = v.stale_streams(now, p);
   return fmt::format(
       "vehicle={} t={} n={} e={} d={} depth={} depth_t={} roll={} pitch={} heading={} speed={} "
-      "thruster={} rpm={} fins={} gps={} sats={} dvl={} lbl={} wake_p99_us={} exec_p99_us={} "
+      "thruster={} rpm={} fins={} gps={} sats={} dvl={} lbl={} temp={} sal={} wake_p99_us={} "
+      "exec_p99_us={} "
       "cpu_pct={} misses={} degraded={} stale={}",
       v.name, num(sim >= 0, sim, 2), num(tr, t.position[0], 2), num(tr, t.position[1], 2),
       num(tr, t.position[2], 3), num(v.depth.has(), v.depth.msg.depth, 3),
@@ -155,6 +160,7 @@ std::string update_line(const VehicleView& v, Clock::time_point now, const Stale
       v.gps.has() ? (v.gps.msg.valid ? "fix" : "nofix") : "-",
       v.gps.has() ? std::to_string(v.gps.msg.satellites) : "-",
       v.dvl.has() ? (v.dvl.msg.bottom_lock ? "lock" : "nolock") : "-", lbl.empty() ? "-" : lbl,
+      num(v.ctd.has(), v.ctd.msg.temperature, 3), num(v.ctd.has(), v.ctd.msg.salinity, 3),
       num(te, m.wakeup_p99, 0), num(te, m.exec_p99, 0), num(te, m.cpu_load_pct, 2),
       te ? std::to_string(m.deadline_misses) : "-", te ? (m.degraded ? "yes" : "no") : "-",
       stale.empty() ? "none" : stale);

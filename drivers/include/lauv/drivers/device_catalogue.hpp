@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "lauv/drivers/altimeter_driver.hpp"
+#include "lauv/drivers/ctd_driver.hpp"
 #include "lauv/drivers/depth_driver.hpp"
 #include "lauv/drivers/dvl_driver.hpp"
 #include "lauv/drivers/gps_driver.hpp"
@@ -76,12 +77,20 @@ struct Altimeter {
   using Profile = AltimeterProfile;
   using Driver = AltimeterDriver;
 };
+struct Ctd {
+  static constexpr const char* name = "ctd";
+  static constexpr const char* summary = "CTD: conductivity, temperature, pressure, salinity";
+  using Message = lauv_msg_Ctd;
+  using Profile = CtdProfile;
+  using Driver = CtdDriver;
+};
+
 }  // namespace devices
 
 /// Every device, in sampling order: the samples of a tick are queued in this
 /// order. A new device goes at the end (the order of the others then stays).
 using Devices = TypeList<devices::Imu, devices::Depth, devices::Gps, devices::Lbl, devices::Dvl,
-                         devices::Altimeter>;
+                         devices::Altimeter, devices::Ctd>;
 
 /// The loop's streams that are not devices: the actuator drivers' feedback,
 /// the ground truth and the end-of-tick clock mark (per_vehicle false).
