@@ -17,6 +17,8 @@ settle_time: 8.0              # s of a scored phase not counted (the transient)
 depth_tolerance: 0.3          # m, for until: depth_reached
 heading_tolerance_deg: 5.0    # deg, for until: heading_reached
 surface_depth: 0.3            # m, for until: surfaced
+controller: lauv-controller.yaml   # gains and plant numbers, beside this file
+                              # (lauvsim-autopilot --controller FILE wins over it)
 
 phases:
   - name: dive                # nose down to 5 m, heading north

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -281,6 +282,56 @@ TEST(AutopilotProcess, BadMissionExits78AndBadUsage64) {
   EXPECT_EQ(run_to_end({"--mission", (dir / "bad.yaml").string(), "--control-rate", "0"}, dir), 64);
   EXPECT_EQ(run_to_end({}, dir), 64);  // --mission is required
   EXPECT_EQ(run_to_end({"--mission", "m.yaml", "--vehicle", "lauv-1"}, dir), 64);
+  fs::remove_all(dir);
+}
+
+// The controller file: a gain of the wrong sign and a mission naming a
+// missing controller file are bad files (78), at their line and key; a good
+// --controller wins over the mission's key, and the start-up line says so.
+TEST(AutopilotProcess, BadControllerFileExits78AndTheOptionWinsOverTheMission) {
+  const fs::path dir = temp_dir();
+  const std::string shipped =
+      read_text(std::string(LAUV_SOURCE_DIR) + "/config/missions/lauv-controller.yaml");
+  std::string bad = shipped;
+  const std::size_t at = bad.find("  kp: 0.4");  // roll
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 9, "  kp: -0.4");
+  std::ofstream(dir / "bad-controller.yaml") << bad;
+  const std::string mission =
+      std::string(LAUV_SOURCE_DIR) + "/config/missions/dive-turn-surface.yaml";
+  EXPECT_EQ(
+      run_to_end({"--mission", mission, "--controller", (dir / "bad-controller.yaml").string()},
+                 dir),
+      78);
+  std::string err = read_text(dir / "err.txt");
+  const auto line =
+      1 + std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  EXPECT_NE(err.find("bad-controller.yaml:" + std::to_string(line) + ": roll.kp: must be >= 0"),
+            std::string::npos)
+      << err;
+
+  std::ofstream(dir / "m.yaml") << "controller: missing.yaml\n"
+                                   "phases:\n  - {name: x, speed: 1, depth: 1, heading_deg: 0, "
+                                   "duration: 5}\n";
+  EXPECT_EQ(run_to_end({"--mission", (dir / "m.yaml").string()}, dir), 78);
+  err = read_text(dir / "err.txt");
+  EXPECT_NE(err.find("m.yaml:1: controller: cannot read the controller file"), std::string::npos)
+      << err;
+
+  std::ofstream(dir / "good.yaml") << "name: other\n";
+  EXPECT_EQ(run_to_end({"--domain", "194", "--mission", (dir / "m.yaml").string(), "--controller",
+                        (dir / "good.yaml").string(), "--data-timeout", "0.2"},
+                       dir),
+            78)
+      << "the mission's missing file is still a bad mission";
+  EXPECT_EQ(run_to_end({"--domain", "194", "--mission", mission, "--controller",
+                        (dir / "good.yaml").string(), "--data-timeout", "0.2"},
+                       dir),
+            1);  // no data: it got as far as flying
+  err = read_text(dir / "err.txt");
+  EXPECT_NE(err.find("controller 'other': gains from " + (dir / "good.yaml").string()),
+            std::string::npos)
+      << err;
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 namespace lauv::autopilot {
@@ -66,6 +67,9 @@ TEST(Mission, DefaultMissionReadsAsWritten) {
   EXPECT_NEAR(m.phases[3].heading, M_PI / 2, 1e-15);
   EXPECT_EQ(m.phases[4].end, PhaseEnd::kSurfaced);
   EXPECT_DOUBLE_EQ(m.phases[4].depth, 0.0);
+  // Its controller file, beside it.
+  EXPECT_EQ(m.controller,
+            std::filesystem::path(LAUV_SOURCE_DIR) / "config/missions/lauv-controller.yaml");
 }
 
 TEST(Mission, DefaultsAndHeadingWrap) {
@@ -73,6 +77,8 @@ TEST(Mission, DefaultsAndHeadingWrap) {
   EXPECT_DOUBLE_EQ(m.settle_time, 10.0);
   EXPECT_DOUBLE_EQ(m.depth_tolerance, 0.3);
   EXPECT_DOUBLE_EQ(m.surface_depth, 0.3);
+  EXPECT_DOUBLE_EQ(m.heading_tolerance, 5.0 * M_PI / 180.0);
+  EXPECT_TRUE(m.controller.empty());  // none named: the autopilot's compiled-in LAUV
   EXPECT_NEAR(m.phases[1].heading, 1.5 * M_PI, 1e-12);  // −90° is 270°
   EXPECT_DOUBLE_EQ(m.phases[1].timeout, 120.0);         // default timeout
   EXPECT_FALSE(m.phases[1].score);

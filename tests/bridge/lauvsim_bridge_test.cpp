@@ -168,25 +168,61 @@ TEST_F(Bridge, WarnsWhenTheBudgetIsExceeded) {
   stop_and_expect_exit_0(*d);
 }
 
-// Bad configuration: one clear line and exit code 2, before any DDS entity.
-TEST_F(Bridge, RejectsTopicsThatAreNotInTheCatalogueOrGoTheOtherWay) {
+// Bad configuration: one clear line "file:line: key: problem" and exit code
+// 2, before any DDS entity; a typo of a key is refused like any other
+// (budget_byte_per_s used to turn the budget check off without a word).
+TEST_F(Bridge, RejectsBadConfigurationsAtTheirLineAndKey) {
   struct Case {
-    std::string from, to, message;
+    std::string from, to, key, message;
   };
   const std::vector<Case> cases{
-      {"{topic: gps, rate_hz: 1}", "{topic: gsp, rate_hz: 1}", "'gsp' is not a topic"},
-      {"{topic: gps, rate_hz: 1}", "{topic: thruster/command, rate_hz: 1}", "goes the other way"},
-      {"{topic: gps, rate_hz: 1}", "{topic: gps, rate_hz: -1}", "rate_hz must be within"},
-      {"{topic: abort, rate_hz: 5}", "{topic: imu, rate_hz: 5}", "goes the other way"}};
+      {"{topic: gps, rate_hz: 1}", "{topic: gsp, rate_hz: 1}", "to_shore[2].topic",
+       "'gsp' is not a topic"},
+      {"{topic: gps, rate_hz: 1}", "{topic: thruster/command, rate_hz: 1}", "to_shore[2].topic",
+       "'thruster/command' goes the other way"},
+      {"{topic: gps, rate_hz: 1}", "{topic: gps, rate_hz: -1}", "to_shore[2].rate_hz",
+       "must be in (0, 1000] Hz"},
+      {"{topic: abort, rate_hz: 5}", "{topic: imu, rate_hz: 5}", "to_vehicle[0].topic",
+       "'imu' goes the other way"},
+      {"budget_bytes_per_s: 1000", "budget_byte_per_s: 10", "budget_byte_per_s", "unknown key"},
+      {"{topic: gps, rate_hz: 1}", "{topic: gps, rate_hz: 1, qos: latched}", "to_shore[2].qos",
+       "unknown key"}};
   int i = 0;
   for (const Case& c : cases) {
-    auto b = start_bridge(dir_, replace_once(shore_bridge_text(), c.from, c.to), 166, 167, {},
-                          "bad-" + std::to_string(i++));
+    const std::string name = "bad-" + std::to_string(i++);
+    const std::string text = replace_once(shore_bridge_text(), c.from, c.to);
+    auto b = start_bridge(dir_, text, 166, 167, {}, name);
     const auto s = b->wait();
     ASSERT_TRUE(s);
     EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
-    EXPECT_NE(b->err().find(c.message), std::string::npos) << b->err();
+    const std::string where = (dir_.path() / (name + ".yaml")).string() + ":" +
+                              std::to_string(line_of(text, c.to)) + ": " + c.key + ": ";
+    EXPECT_NE(b->err().find(where + c.message), std::string::npos) << where << "\n" << b->err();
   }
+  // A command-line value passes the same validation, named by its option.
+  auto b = start_bridge(dir_, shore_bridge_text(), 166, 166, {}, "same-domains");
+  const auto s = b->wait();
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
+  EXPECT_NE(
+      b->err().find("command line: --shore-domain: the vehicle and shore domains must differ"),
+      std::string::npos)
+      << b->err();
+}
+
+// Without budget_bytes_per_s the budget is docs/shore.md's default, 1000 B/s,
+// not 0 (which only an explicit 0 means: no budget).
+TEST_F(Bridge, BudgetDefaultsTo1000BytesPerSecond) {
+  const std::string text = replace_once(shore_bridge_text(), "budget_bytes_per_s: 1000\n", "");
+  const auto summary = dir_.path() / "summary.json";
+  auto b =
+      start_bridge(dir_, text, 168, 169, {"--duration", "0.5", "--json-summary", summary.string()});
+  const auto s = b->wait();
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << b->err();
+  EXPECT_NE(b->err().find("budget 1000 B/s"), std::string::npos) << b->err();
+  const nlohmann::json j = nlohmann::json::parse(read_text(summary));
+  EXPECT_EQ(j["budget_bytes_per_s"].get<double>(), 1000.0);
 }
 
 }  // namespace

@@ -1,12 +1,13 @@
 # lauvsim-autopilot: the example controller, a separate process that flies a
 # mission file against the simulator's DDS topics (docs/autopilot.md).
-# lauv_autopilot is its DDS-free part (mission file, estimator, control laws),
-# unit-tested on its own and against model::World.
+# lauv_autopilot is its DDS-free part (mission and controller files, estimator,
+# control laws), unit-tested on its own and against model::World.
 add_library(lauv_autopilot
   src/mission.cpp
   src/plant_model.cpp
   src/estimator.cpp
   src/control_laws.cpp
+  src/controller_file.cpp
   src/autopilot.cpp
 )
 add_library(lauv::autopilot ALIAS lauv_autopilot)

@@ -1,7 +1,7 @@
 // lauvsim-autopilot: the example controller. Flies a mission file against the
 // simulator (or the vehicle) from the sensor topics alone; see
 // docs/autopilot.md. Exit codes: 0 mission complete, 1 failure, 64 usage,
-// 78 bad mission or vehicle file.
+// 78 bad mission, controller or vehicle file.
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
@@ -10,8 +10,8 @@
 #include <iostream>
 
 #include "autopilot_node.hpp"
+#include "lauv/autopilot/controller_file.hpp"
 #include "lauv/autopilot/mission.hpp"
-#include "lauv/model/vehicle_file.hpp"
 
 namespace {
 
@@ -38,9 +38,10 @@ int main(int argc, char** argv) {
   using namespace lauv::autopilot;
   CLI::App app{
       "lauvsim-autopilot: example controller flying a mission from the simulated sensors.\n"
-      "Exit codes: 0 mission complete, 1 failure, 64 usage error, 78 bad mission file."};
+      "Exit codes: 0 mission complete, 1 failure, 64 usage error, 78 bad mission, controller or "
+      "vehicle file."};
   NodeOptions o;
-  std::string mission, profile, vehicle_file, summary;
+  std::string mission, profile, controller, vehicle_file, summary;
   app.add_option("--domain", o.domain.domain_id, "DDS domain id")
       ->check(CLI::Range(0u, 232u))
       ->capture_default_str();
@@ -62,8 +63,12 @@ int main(int argc, char** argv) {
                  "Wall seconds without sensor data before giving up")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
+  app.add_option("--controller", controller,
+                 "Controller file (YAML): the gains and plant numbers. Wins over the mission's "
+                 "controller key; with neither, the LAUV's compiled-in defaults");
   app.add_option("--vehicle-file", vehicle_file,
-                 "Vehicle file for the speed feed-forward and fin limit (default: the LAUV)");
+                 "Vehicle file whose surge damping, thrust, rpm and fin limit replace the "
+                 "controller file's plant section");
   app.add_option("--json-summary", summary, "Write the summary to this JSON file");
   try {
     app.parse(argc, argv);
@@ -74,8 +79,11 @@ int main(int argc, char** argv) {
   o.json_summary = summary;
   try {
     o.mission = load_mission(mission);
-    if (!vehicle_file.empty())
-      o.plant = PlantModel::from_vehicle(lauv::model::load_vehicle_file(vehicle_file));
+    const ControllerChoice c = choose_controller(o.mission, controller, vehicle_file);
+    o.gains = c.config.gains;
+    o.plant = c.config.plant;
+    std::cerr << "lauvsim-autopilot: controller '" << c.config.name << "': gains from "
+              << c.gains_from << ", plant from " << c.plant_from << "\n";
   } catch (const lauv::model::ConfigFileError& e) {
     std::cerr << "lauvsim-autopilot: " << e.what() << "\n";
     return kExitBadMission;

@@ -55,7 +55,7 @@ bool stamp_vehicle(void* sample, const std::string& vehicle) noexcept {
 
 Bridge::Bridge(const BridgeConfig& config)
     : config_(config), vehicle_(config.vehicle_side), shore_(config.shore_side) {
-  for (const Route& r : config_.routes) {
+  for (const Route& r : routes(config_)) {
     auto l = std::make_unique<Link>();
     l->spec = r.spec;
     const bool to_shore = r.to == ToWhere::kShore;

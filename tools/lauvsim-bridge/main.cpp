@@ -88,25 +88,24 @@ nlohmann::json summary(const BridgeConfig& c, const std::vector<RouteStats>& sta
 }
 
 int run(const Options& o) {
-  BridgeConfig c = load_config(o.config);
-  if (o.vehicle) {
-    c.vehicle = *o.vehicle;
-    for (Route& r : c.routes)
-      r.topic = lauv::dds::topic_name(*r.spec, c.vehicle);
-  }
-  if (o.vehicle_domain)
-    c.vehicle_side.domain_id = *o.vehicle_domain;
-  if (o.shore_domain)
-    c.shore_side.domain_id = *o.shore_domain;
-  if (o.vehicle_profile)
-    c.vehicle_side.profile = *o.vehicle_profile;
-  if (o.shore_profile)
-    c.shore_side.profile = *o.shore_profile;
-  if (o.budget)
-    c.budget_bytes_per_s = *o.budget;
-  if (o.report_period)
-    c.report_period_s = *o.report_period;
-  validate(c);
+  // Read, replace what the command line gives, then the one validation: a
+  // bad value from either is "file:line: key: ..." or "command line: --option: ...".
+  lauv::model::ConfigOrigin origin;
+  BridgeConfig c = read_config(o.config, origin);
+  auto replace = [&](auto& value, const auto& option, const char* key, const char* name) {
+    if (option) {
+      value = *option;
+      origin.override_key(key, name);
+    }
+  };
+  replace(c.vehicle, o.vehicle, "vehicle", "--vehicle");
+  replace(c.vehicle_side.domain_id, o.vehicle_domain, "vehicle_side.domain", "--vehicle-domain");
+  replace(c.shore_side.domain_id, o.shore_domain, "shore_side.domain", "--shore-domain");
+  replace(c.vehicle_side.profile, o.vehicle_profile, "vehicle_side.profile", "--vehicle-profile");
+  replace(c.shore_side.profile, o.shore_profile, "shore_side.profile", "--shore-profile");
+  replace(c.budget_bytes_per_s, o.budget, "budget_bytes_per_s", "--budget");
+  replace(c.report_period_s, o.report_period, "report_period_s", "--report-period");
+  validate(c, origin);
 
   Bridge bridge(c);
   spdlog::info(
@@ -115,7 +114,7 @@ int run(const Options& o) {
       c.vehicle_side.profile.empty() ? "built-in loopback" : c.vehicle_side.profile.string(),
       c.shore_side.domain_id,
       c.shore_side.profile.empty() ? "built-in loopback" : c.shore_side.profile.string(),
-      c.routes.size(), c.budget_bytes_per_s);
+      c.to_shore.size() + c.to_vehicle.size(), c.budget_bytes_per_s);
 
   const auto start = Clock::now();
   const auto report_period =
@@ -174,7 +173,9 @@ int main(int argc, char** argv) {
                  "Cyclone XML for the vehicle side (\"\": built-in loopback)");
   app.add_option("--shore-profile", o.shore_profile,
                  "Cyclone XML for the shore side (\"\": built-in loopback)");
-  app.add_option("--budget", o.budget, "link budget, bytes/s of serialized payload (0: none)");
+  app.add_option("--budget", o.budget,
+                 "link budget, bytes/s of serialized payload (0: none; default: the file's, "
+                 "else 1000)");
   app.add_option("--report-period", o.report_period, "seconds between the bytes/s log lines");
   app.add_option("--json-summary", o.json_summary, "write the per-topic figures here on exit");
   app.add_option("--duration", o.duration_s, "stop after this many seconds (0: run until a signal)")

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lauv/model/config_validator.hpp"
+
 namespace lauv::autopilot {
 
 double Pid::update(double error, double error_rate, double dt, double feed_forward) {
@@ -18,6 +20,19 @@ double Pid::update(double error, double error_rate, double dt, double feed_forwa
       integral_ = std::clamp(integral_ + step, -g_.integral_limit, g_.integral_limit);
   }
   return std::clamp(unintegrated + integral_, g_.out_min, g_.out_max);
+}
+
+std::string output_limits_problem(const PidGains& g, bool at_max) {
+  if (at_max) {
+    if (!(g.out_max > g.out_min))
+      return "must be above out_min (" + model::config_number(g.out_min) + ")";
+    return g.out_max < 0.0 ? "must be >= 0: the loop must be able to command 0 (neutral fins, no "
+                             "thrust)"
+                           : "";
+  }
+  return g.out_min > 0.0
+             ? "must be <= 0: the loop must be able to command 0 (neutral fins, no thrust)"
+             : "";
 }
 
 double SpeedController::update(double speed_ref, double speed, bool measured, double dt) {

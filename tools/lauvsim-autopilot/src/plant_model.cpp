@@ -15,6 +15,13 @@ PlantModel PlantModel::from_vehicle(const model::VehicleParams& p) {
   return m;
 }
 
+std::string surge_damping_problem(const PlantModel& p) {
+  return p.x_u == 0.0 && p.x_uu == 0.0
+             ? "X_u and X_uu cannot both be 0: without drag no speed is steady (the feed-forward "
+               "and the speed from the rpm need it)"
+             : "";
+}
+
 double PlantModel::thrust_of_rpm(double rpm) const {
   const double n = rpm / max_rpm;
   return max_thrust * n * std::abs(n);

@@ -22,12 +22,20 @@
 // error is outside its band (a large depth change is the proportional part's
 // job; the integrator only trims the last decimetres), and its own
 // contribution is bounded by integral_limit.
+//
+// The gains are read from a controller file (controller_file.hpp); their keys
+// are declared once, below, with the signs above as ranges, so a gain of the
+// wrong sign is refused at its file:line: key. The member initialisers are
+// the LAUV's (config/missions/lauv-controller.yaml holds the same numbers).
 #pragma once
 
 #include <array>
+#include <numbers>
+#include <string>
 
 #include "lauv/autopilot/estimator.hpp"
 #include "lauv/autopilot/plant_model.hpp"
+#include "lauv/model/config_field.hpp"
 
 namespace lauv::autopilot {
 
@@ -71,6 +79,142 @@ struct ControlGains {
   // rudder (0.29) plus roll (0.14) stay within the 0.436 rad fin limit.
   PidGains roll{0.4, 0.4, 0.02, 0.14, -0.14, 0.14, 0.0};
 };
+
+// ---------------------------------------------------------------------------
+// The declaration of the gains (the controller file's speed, depth, pitch,
+// heading and roll sections).
+
+/// How one loop's PidGains are declared: the units of its error and output
+/// and the sign its gains must have.
+struct PidDeclaration {
+  const char* error_unit;  // of e (and integral_band)
+  const char* out_unit;    // of the output (and out_min, out_max, integral_limit)
+  const char* kp_unit;
+  const char* ki_unit;
+  const char* kd_unit;
+  model::Range gain_range;  // of kp, ki and kd: the sign convention
+  const char* gain_why;     // why that sign
+  model::Range out_range;   // of out_min and out_max
+  const char* out_why;
+};
+
+inline constexpr PidDeclaration kSpeedLoop{
+    "m/s",
+    "",
+    "1/(m/s)",
+    "1/m",
+    "s²/m",
+    model::at_least(0),
+    "more thrust is more speed: a negative gain would run away from the reference",
+    model::between(-1, 1),
+    "the thruster command is normalised to [-1, 1]"};
+inline constexpr PidDeclaration kDepthLoop{
+    "m",
+    "rad",
+    "rad/m",
+    "rad/(m·s)",
+    "rad·s/m",
+    model::at_most(0),
+    "deeper (z larger) needs the nose down (θ < 0), so a positive gain would steer away from "
+    "the depth (control_laws.hpp)",
+    model::between(-1.5, 1.5),
+    "a pitch reference, within ±86°"};
+inline constexpr PidDeclaration kPitchLoop{
+    "rad",
+    "rad",
+    "rad/rad",
+    "1/s",
+    "s",
+    model::at_most(0),
+    "positive δs (fins 1 and 3) gives M = M_uuδs u² δs < 0, nose down, so a positive gain "
+    "would push the pitch away from its reference (control_laws.hpp)",
+    model::between(-1.5, 1.5),
+    "a fin deflection, within ±86°"};
+inline constexpr PidDeclaration kHeadingLoop{
+    "rad",
+    "rad",
+    "rad/rad",
+    "1/s",
+    "s",
+    model::at_most(0),
+    "positive δr (fins 0 and 2) gives N = N_uuδr u² δr < 0, a turn to port, so a target to "
+    "starboard needs δr < 0 (control_laws.hpp)",
+    model::between(-1.5, 1.5),
+    "a fin deflection, within ±86°"};
+inline constexpr PidDeclaration kRollLoop{
+    "rad",
+    "rad",
+    "rad/rad",
+    "1/s",
+    "s",
+    model::at_least(0),
+    "positive δa rolls starboard down (K > 0), so a negative gain would roll away from level "
+    "(control_laws.hpp)",
+    model::between(-1.5, 1.5),
+    "a fin deflection, within ±86°"};
+
+/// "" when out_min < out_max and 0 is within them (the loop can command
+/// neutral fins or no thrust), else what is wrong with out_max (`at_max`) or
+/// with out_min.
+std::string output_limits_problem(const PidGains& g, bool at_max);
+
+template <class A>
+void serialize(A& a, PidGains& g, const PidDeclaration& d) {
+  using model::at_least;
+  a.field("kp", g.kp,
+          {.unit = d.kp_unit,
+           .range = d.gain_range,
+           .why = d.gain_why,
+           .doc = "proportional gain, on e = reference − measurement"});
+  a.field("ki", g.ki,
+          {.unit = d.ki_unit, .range = d.gain_range, .why = d.gain_why, .doc = "integral gain"});
+  a.field("kd", g.kd,
+          {.unit = d.kd_unit,
+           .range = d.gain_range,
+           .why = d.gain_why,
+           .doc = "derivative gain, on the measured rate (ė = −rate)"});
+  a.field("integral_limit", g.integral_limit,
+          {.unit = d.out_unit, .range = at_least(0), .doc = "bound of |k_i ∫e|, in output units"});
+  a.field("out_min", g.out_min,
+          {.unit = d.out_unit,
+           .range = d.out_range,
+           .why = d.out_why,
+           .doc = "output saturation, low"});
+  a.rule("out_min", [&](const auto&) { return output_limits_problem(g, false); });
+  a.field("out_max", g.out_max,
+          {.unit = d.out_unit,
+           .range = d.out_range,
+           .why = d.out_why,
+           .doc = "output saturation, high; 0 must lie within out_min..out_max"});
+  a.rule("out_max", [&](const auto&) { return output_limits_problem(g, true); });
+  a.field("integral_band", g.integral_band,
+          {.unit = d.error_unit,
+           .range = at_least(0),
+           .doc = "integrate only while |e| ≤ this; 0: always"});
+}
+
+template <class A>
+void serialize(A& a, ControlGains& g) {
+  a.group("speed", [&](auto& s) { serialize(s, g.speed, kSpeedLoop); },
+          {.doc = "speed (m/s) → thruster command, around the feed-forward; kd has no effect "
+                  "(no measured acceleration)"});
+  a.group("depth", [&](auto& s) { serialize(s, g.depth, kDepthLoop); },
+          {.doc = "depth (m) → pitch reference (rad), the outer loop"});
+  a.group("pitch", [&](auto& s) { serialize(s, g.pitch, kPitchLoop); },
+          {.doc = "pitch (rad) → δs (rad), the inner loop"});
+  a.group("heading",
+          [&](auto& s) {
+            serialize(s, g.heading, kHeadingLoop);
+            s.field("error_limit", g.heading_error_limit,
+                    {.unit = "rad",
+                     .range = model::above_up_to(0, std::numbers::pi),
+                     .doc = "the heading error is saturated at ±this before the gains: a large "
+                            "turn asks for a bounded rate of turn"});
+          },
+          {.doc = "heading (rad) → δr (rad)"});
+  a.group("roll", [&](auto& s) { serialize(s, g.roll, kRollLoop); },
+          {.doc = "roll (rad) → δa (rad), toward wings level"});
+}
 
 class SpeedController {
  public:
