@@ -15,6 +15,9 @@ add_library(lauv_daemon
   src/sample_publisher.cpp
   src/command_receiver.cpp
   src/dds_interface.cpp
+  src/output_pump.cpp
+  src/supervisor.cpp
+  src/run_summary.cpp
   src/daemon.cpp
 )
 add_library(lauv::daemon ALIAS lauv_daemon)
