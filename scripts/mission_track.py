@@ -14,6 +14,21 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def unwrapped_degrees(angles_rad):
+    """Headings in degrees without the 0/360 jump: the first in [-180, 180),
+    each next one the turn from the previous (so a vehicle that points north
+    and yaws a little either way stays near 0, and a full turn reads 360)."""
+    out = []
+    for a in angles_rad:
+        d = math.degrees(a)
+        if out:
+            d += 360.0 * round((out[-1] - d) / 360.0)
+        else:
+            d = (d + 180.0) % 360.0 - 180.0
+        out.append(d)
+    return out
+
+
 def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -24,10 +39,11 @@ def main(argv):
             t.append(float(row["sim_time_s"]))
             depth.append(float(row["z"]))
             pitch.append(math.degrees(float(row["theta"])))
-            heading.append(math.degrees(float(row["psi"])) % 360.0)
+            heading.append(float(row["psi"]))
     if not t:
         print(f"{argv[1]}: no samples", file=sys.stderr)
         return 1
+    heading = unwrapped_degrees(heading)
     fig, ax = plt.subplots(3, 1, sharex=True, figsize=(8, 7))
     ax[0].plot(t, depth)
     ax[0].invert_yaxis()
@@ -35,7 +51,7 @@ def main(argv):
     ax[1].plot(t, pitch)
     ax[1].set_ylabel("pitch (deg)")
     ax[2].plot(t, heading)
-    ax[2].set_ylabel("heading (deg)")
+    ax[2].set_ylabel("heading (deg, unwrapped)")
     ax[2].set_xlabel("sim time (s)")
     for a in ax:
         a.grid(True, alpha=0.3)
