@@ -27,10 +27,6 @@ std::string cell(std::string s) {
 
 }  // namespace
 
-std::string config_integer(double v) {
-  return config_number(v);
-}
-
 std::string ConfigKeyTable::allowed(const Field& f) {
   std::string a = range_text(f.range);
   if (f.infinity)

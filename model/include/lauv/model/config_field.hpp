@@ -78,6 +78,11 @@ constexpr Range above_up_to(double lo, double hi) {
 }
 inline constexpr Range kProbability = between(0.0, 1.0);
 
+/// "must be >= 0", "must be in [0.1, 1000]", ... for a range (the validator's words).
+std::string describe_range(const Range& r);
+/// A number as the errors and the key tables write it (".inf" for infinity).
+std::string config_number(double v);
+
 /// One key of a configuration struct. Designated initialisers name what
 /// applies: {.unit = "m", .range = at_least(0), .doc = "..."}.
 struct Field {

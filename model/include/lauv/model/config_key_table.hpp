@@ -28,9 +28,6 @@ struct ConfigKeyRow {
   std::string doc;
 };
 
-/// A whole number as the tables print it.
-std::string config_integer(double v);
-
 class ConfigKeyTable {
  public:
   /// The rows of T's declaration, with T's defaults.
@@ -56,7 +53,7 @@ class ConfigKeyTable {
   void field(const char* key, const std::vector<std::string>& v, const Field& f);
   template <std::integral I>
   void field(const char* key, const I& v, const Field& f) {
-    add(key, f, config_integer(static_cast<double>(v) / f.scale), allowed(f));
+    add(key, f, config_number(static_cast<double>(v) / f.scale), allowed(f));
   }
   template <std::integral I>
   void field(const char* key, const std::vector<I>& v, const Field& f) {

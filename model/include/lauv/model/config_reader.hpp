@@ -37,10 +37,6 @@ class ConfigKeyCollector {
   void field(const char* key, T&, const Field& f) {
     add(key, f);
   }
-  template <class E, class Names>
-  void choice(const char* key, E&, const Names&, const Field& f) {
-    add(key, f);
-  }
   template <class E>
   void choice(const char* key, E&, std::initializer_list<std::pair<const char*, E>>,
               const Field& f) {

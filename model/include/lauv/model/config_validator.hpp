@@ -22,11 +22,6 @@
 
 namespace lauv::model {
 
-/// "must be >= 0", "must be in [0.1, 1000]", ... for a range.
-std::string describe_range(const Range& r);
-/// A number as the messages print it.
-std::string config_number(double v);
-
 class ConfigValidator {
  public:
   /// Checks `value` (read with `origin`); throws ConfigFileError.
