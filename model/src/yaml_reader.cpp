@@ -149,7 +149,7 @@ YamlSection::YamlSection(std::shared_ptr<File> file, const YAML::Node& node, std
     }
     return out;
   };
-  const std::string where = path_.empty() ? std::string("the file") : path_;
+  const std::string where = path_.empty() ? std::string("the top level") : path_;
   if (!node.IsMap()) {
     throw ConfigFileError(file_->source, line_, path_,
                           "expected a mapping of keys (" + all_keys() + "), got " + describe(node));
@@ -164,8 +164,9 @@ YamlSection::YamlSection(std::shared_ptr<File> file, const YAML::Node& node, std
     const std::string name = k.Scalar();
     auto* e = const_cast<Entry*>(find(name));
     if (e == nullptr) {
-      throw ConfigFileError(file_->source, key_line, child(name.c_str()),
-                            "unknown key (a typo?); " + where + " has the keys " + all_keys());
+      throw ConfigFileError(
+          file_->source, key_line, child(name.c_str()),
+          "unknown key (a typo?); the keys allowed in " + where + " are " + all_keys());
     }
     if (e->present) {
       throw ConfigFileError(file_->source, key_line, child(name.c_str()),

@@ -24,6 +24,11 @@ struct TickRate {
 /// not a whole number (not positive, faster than the loop, a fraction).
 TickRate tick_rate(double rate_hz, Duration tick_period);
 
+/// The whole-tick rates nearest to `rate_hz` below and above it, each as it
+/// can be typed back ("2.5 Hz (40 ticks) or 3.125 Hz (32 ticks)" for 3 Hz at
+/// 100 Hz); "" if none.
+std::string nearest_whole_tick_rates(double rate_hz, Duration tick_period);
+
 /// The ticks of a rate already validated; throws std::invalid_argument with
 /// the problem otherwise (a rate that reached the runtime unchecked is a bug).
 std::int64_t ticks_per_event(double rate_hz, Duration tick_period);
