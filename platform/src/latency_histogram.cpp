@@ -105,8 +105,8 @@ Duration LatencyHistogram::percentile(double p) const {
   std::uint64_t cumulative = 0;
   for (std::size_t i = 0; i < counts_.size(); ++i) {
     cumulative += counts_[i];
-    if (cumulative >= needed)
-      return kBinWidth * static_cast<std::int64_t>(i + 1);
+    if (cumulative >= needed)  // the bin's upper edge, but never above the largest sample
+      return std::min(kBinWidth * static_cast<std::int64_t>(i + 1), max());
   }
   return max();  // the rank is among the overflows
 }

@@ -77,7 +77,23 @@ TEST(LatencyHistogram, PercentilesOfAThousandSamples) {
   EXPECT_EQ(h.percentile(0.99), Duration{6000});    // needed 990 -> bin 5
   EXPECT_EQ(h.percentile(0.991), Duration{21000});  // needed 991 -> bin 20
   EXPECT_EQ(h.percentile(0.999), Duration{21000});  // needed 999 -> bin 20
-  EXPECT_EQ(h.percentile(1.0), Duration{71000});    // needed 1000 -> bin 70
+  EXPECT_EQ(h.percentile(1.0), Duration{70000});    // needed 1000 -> bin 70: its edge, 71 us,
+                                                    // is above the maximum, which it gives
+}
+
+// No percentile above the recorded maximum (issue 16: "p99.9 421 max 420"):
+// the top samples in the maximum's bin give the maximum, not the bin's edge.
+TEST(LatencyHistogram, NoPercentileIsAboveTheMaximum) {
+  LatencyHistogram h(1000);
+  for (int i = 0; i < 999; ++i)
+    h.record(Duration{5'000});
+  h.record(Duration{420'300});
+  h.record(Duration{420'900});  // the maximum, in bin 420 with the one before
+  for (double p : {0.5, 0.9, 0.99, 0.999, 1.0})
+    EXPECT_LE(h.percentile(p), h.max()) << p;
+  EXPECT_EQ(h.percentile(0.99), Duration{6'000});     // needed 991: bin 5's edge
+  EXPECT_EQ(h.percentile(0.999), Duration{420'900});  // needed 1000: bin 420, edge 421 us > max
+  EXPECT_EQ(h.percentile(1.0), Duration{420'900});
 }
 
 TEST(LatencyHistogram, RangeEdgesOverflowAndNegative) {

@@ -10,8 +10,11 @@
 // Percentile definition: percentile(p) is the upper edge (i + 1) µs of the
 // first bin i at which the cumulative count reaches ceil(p * count) (at least
 // one sample) -- the smallest bin edge such that at least a fraction p of the
-// samples is below it. If that rank lies among the overflow samples the result
-// is the recorded maximum, the only thing known about them.
+// samples is below it -- or the recorded maximum where that is smaller (the
+// maximum's own bin: an edge above every sample would report a latency that
+// never happened). If the rank lies among the overflow samples the result is
+// the recorded maximum, the only thing known about them. So p50 <= p99 <=
+// p99.9 <= max always.
 #pragma once
 
 #include <cstddef>
