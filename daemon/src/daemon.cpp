@@ -6,7 +6,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <thread>
@@ -140,6 +142,7 @@ struct RunResources {
   std::unique_ptr<QueueSink> outgoing_sink;
   std::unique_ptr<DdsInterface> dds;
   std::unique_ptr<recording::DdsRecorder> recorder;  // with --record
+  std::ofstream json_summary;  // with --json-summary: opened at start, written at the end
 };
 
 // Every topic of the catalogue, for every vehicle: what is published and what
@@ -159,6 +162,16 @@ std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
 /// cannot be had.
 bool acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenario,
              const DaemonOptions& options) {
+  if (!options.json_summary.empty()) {
+    // Opened now, like the trace: a path that cannot be written is found
+    // before the run, not after it.
+    r.json_summary.open(options.json_summary);
+    if (!r.json_summary) {
+      spdlog::error("cannot start: cannot write the JSON summary '{}': {}",
+                    options.json_summary.string(), std::strerror(errno));
+      return false;
+    }
+  }
   try {
     r.sim = std::make_unique<Simulation>(config, scenario);
     if (!options.trace.empty()) {
@@ -237,8 +250,7 @@ RunSummary summarise(const DaemonConfig& c, const RunResources& r, const Telemet
   return s;
 }
 
-bool write_json_summary(const RunSummary& s, const std::filesystem::path& path) {
-  std::ofstream f(path);
+bool write_json_summary(const RunSummary& s, std::ofstream& f, const std::filesystem::path& path) {
   f << s.to_json().dump(2) << "\n";
   f.close();  // errors of the final flush show only here
   if (!f)
@@ -326,7 +338,8 @@ int run(const DaemonConfig& config, const DaemonOptions& options, RunResources& 
 
   const RunSummary summary = summarise(config, r, total, rt);
   summary.write_text(stdout);
-  if (!options.json_summary.empty() && !write_json_summary(summary, options.json_summary))
+  if (!options.json_summary.empty() &&
+      !write_json_summary(summary, r.json_summary, options.json_summary))
     return kExitFailure;
   spdlog::info("state-hash: {}", summary.state_hash);
   if (r.loop_log.dropped() > 0)

@@ -3,6 +3,7 @@
 // no trace file, no summary. Bad command lines exit 64.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -53,6 +54,20 @@ TEST_F(LauvsimdConfigError, ValidConfigurationRuns) {
       run_lauvsimd(dir_.path(), {"--config", config.string(), "--mode", "fast", "--duration", "1"});
   EXPECT_TRUE(r.status.exited && r.status.code == 0) << r.status.describe() << "\n" << r.err;
   EXPECT_EQ(state_hash_of(r.out).size(), 16u) << r.out;
+}
+
+// An output the run cannot write is found before the run, not after it
+// (issue 16, point 6): exit 1 at once, nothing simulated.
+TEST_F(LauvsimdConfigError, UnwritableJsonSummaryIsRefusedAtStart) {
+  const auto config = dir_.write("config.yaml", default_config_text());
+  const std::string bad = (dir_ / "no" / "such" / "dir" / "summary.json").string();
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult r = run_lauvsimd(dir_.path(), {"--config", config.string(), "--mode", "realtime",
+                                                 "--duration", "30", "--json-summary", bad});
+  EXPECT_TRUE(r.status.exited && r.status.code == 1) << r.status.describe() << "\n" << r.err;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << "it ran first";
+  EXPECT_NE(r.err.find("cannot write the JSON summary '" + bad + "'"), std::string::npos) << r.err;
+  EXPECT_EQ(state_hash_of(r.out), "") << r.out;
 }
 
 TEST_F(LauvsimdConfigError, MalformedYaml) {
