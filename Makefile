@@ -24,10 +24,13 @@ build: build-release
 # on loopback) and the example autopilot in its own process flying the
 # mission config/missions/dive-turn-surface.yaml (about 65 s) with the
 # simulated sensors; prints the errors achieved, the recording and the track.
+# make run DOMAIN=80: another DDS domain, so that two runs on one machine do not meet.
+DOMAIN ?= 73
+
 run: deps
 	$(CMAKE) --preset release >/dev/null
 	$(CMAKE) --build --preset release --target lauvsimd lauvsim-autopilot lauvsim
-	scripts/run-mission
+	DOMAIN=$(DOMAIN) scripts/run-mission
 
 test-release: build-release
 	$(CTEST) --preset release -j2
