@@ -24,10 +24,11 @@ add_library(lauv::daemon ALIAS lauv_daemon)
 target_include_directories(lauv_daemon PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lauv_daemon
-  PUBLIC lauv::topics lauv::recording lauv::model lauv::platform nlohmann_json::nlohmann_json spdlog::spdlog
+  PUBLIC lauv::topics lauv::recording lauv::model lauv::platform lauv::cli nlohmann_json::nlohmann_json
+    spdlog::spdlog
   PRIVATE lauv::build_flags PkgConfig::SYSTEMD)
 target_compile_definitions(lauv_daemon PRIVATE LAUVSIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(lauvsimd src/main.cpp)
-target_link_libraries(lauvsimd PRIVATE lauv::daemon CLI11::CLI11 lauv::build_flags)
+target_link_libraries(lauvsimd PRIVATE lauv::daemon lauv::cli lauv::build_flags)
 install(TARGETS lauvsimd RUNTIME DESTINATION ${CMAKE_INSTALL_SBINDIR})

@@ -15,17 +15,17 @@ target_include_directories(lauv_rt_alloc_counter PUBLIC
 target_link_libraries(lauv_rt_alloc_counter PRIVATE lauv::build_flags)
 
 add_executable(lauvsim-rt-timer rt_timer.cpp)
-target_link_libraries(lauvsim-rt-timer PRIVATE lauv::rt_stats lauv::platform CLI11::CLI11
+target_link_libraries(lauvsim-rt-timer PRIVATE lauv::rt_stats lauv::platform lauv::cli
   lauv::build_flags)
 
 add_executable(lauvsim-rt-loop rt_loop.cpp)
 target_link_libraries(lauvsim-rt-loop PRIVATE lauv::rt_alloc_counter lauv::rt_stats lauv::daemon
-  CLI11::CLI11 lauv::build_flags)
+  lauv::cli lauv::build_flags)
 set_target_properties(lauvsim-rt-loop PROPERTIES ENABLE_EXPORTS ON)  # symbols in backtraces
 target_compile_definitions(lauvsim-rt-loop PRIVATE LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(lauvsim-rt-dds rt_dds.cpp)
-target_link_libraries(lauvsim-rt-dds PRIVATE lauv::rt_stats lauv::topics CLI11::CLI11
+target_link_libraries(lauvsim-rt-dds PRIVATE lauv::rt_stats lauv::topics lauv::cli
   lauv::build_flags)
 target_compile_definitions(lauvsim-rt-dds PRIVATE LAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LAUVSIMD_PATH="$<TARGET_FILE:lauvsimd>")

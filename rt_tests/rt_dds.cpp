@@ -12,7 +12,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -24,6 +23,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lauv/cli/command_line.hpp"
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/rt_tests/child_process.hpp"
@@ -111,18 +111,26 @@ nlohmann::json topic_figures(const TopicProbe& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"lauvsimd's DDS latency, jitter and loss per sensor topic, against ddsperf"};
+  CLI::App app{"lauvsimd's DDS latency, jitter and loss per sensor topic, against ddsperf",
+               "lauvsim-rt-dds"};
+  cli::use_conventions(app,
+                       "0 measured, 1 the daemon failed, 64 usage, 66 no such daemon binary, 69 "
+                       "DDS unavailable, 73 cannot create an output file");
   int duration = 10, domain = 151, perf_domain = 152;
   std::string json_path, lauvsimd = LAUVSIMD_PATH, samples_path;
   app.add_option("--duration", duration, "seconds of each measurement")
       ->check(CLI::Range(2, 86400));
-  app.add_option("--domain", domain, "DDS domain of lauvsimd")->check(CLI::Range(0, 232));
-  app.add_option("--ddsperf-domain", perf_domain, "DDS domain of ddsperf")
-      ->check(CLI::Range(0, 232));
-  app.add_option("--lauvsimd", lauvsimd, "the daemon binary");
-  app.add_option("--json", json_path, "write the figures as JSON");
-  app.add_option("--latencies", samples_path, "write every latency (topic us) to this file");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--domain", domain, "DDS domain of lauvsimd")->check(cli::domain_id());
+  app.add_option("--ddsperf-domain", perf_domain, "DDS domain of ddsperf")->check(cli::domain_id());
+  app.add_option("--lauvsimd", lauvsimd, "the daemon binary (default: this build's)")
+      ->default_str("")  // a path of the build machine, not a value to show
+      ->check(cli::input_file("--lauvsimd"));
+  app.add_option("--json", json_path, "write the figures as JSON")
+      ->check(cli::output_file("--json"));
+  app.add_option("--latencies", samples_path, "write every latency (topic us) to this file")
+      ->check(cli::output_file("--latencies"));
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
 
   char dir[] = "/tmp/lauvsim-rt-dds-XXXXXX";
   if (!mkdtemp(dir)) {
@@ -157,7 +165,7 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-rt-dds: DDS: %s\n", e.what());
-    return 1;
+    return cli::kExitUnavailable;
   }
   dds::WaitSet ws(*participant);
   for (auto& t : topics)
@@ -266,7 +274,7 @@ int main(int argc, char** argv) {
   rmdir(dir);
   if (!json_path.empty()) {
     if (!rt_tests::write_json(json_path, j))
-      return 1;
+      return cli::kExitCantCreate;
   }
-  return daemon_rc == 0 ? 0 : 1;
+  return daemon_rc == 0 ? cli::kExitOk : cli::kExitFailed;
 }

@@ -10,7 +10,6 @@
 #include <signal.h>
 #include <sys/wait.h>
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lauv/cli/command_line.hpp"
 #include "lauv/daemon/daemon_config.hpp"
 #include "lauv/daemon/dds_interface.hpp"
 #include "lauv/daemon/loop_runner.hpp"
@@ -78,7 +78,11 @@ void stop_load(pid_t pid) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The daemon's real loop: latency, execution time, faults and allocations"};
+  CLI::App app{"The daemon's real loop: latency, execution time, faults and allocations",
+               "lauvsim-rt-loop"};
+  cli::use_conventions(app,
+                       "0 measured, 1 the loop could not run, 64 usage, 69 DDS unavailable, 73 "
+                       "cannot create an output file");
   int vehicles = 1, domain = 150;
   double duration = 10;
   std::string load = "none", json_path, hist_prefix;
@@ -86,11 +90,13 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "seconds")->check(CLI::Range(2.0, 86400.0));
   app.add_option("--load", load, "stress-ng on every core")
       ->check(CLI::IsMember({"none", "cpu", "io"}));
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--json", json_path, "write the figures as JSON");
+  app.add_option("--domain", domain, "DDS domain id")->check(cli::domain_id());
+  app.add_option("--json", json_path, "write the figures as JSON")
+      ->check(cli::output_file("--json"));
   app.add_option("--histograms", hist_prefix,
                  "write PREFIX-wakeup.hist and PREFIX-exec.hist (cyclictest -h format)");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
 
   daemon::DaemonConfig config;
   try {
@@ -98,7 +104,7 @@ int main(int argc, char** argv) {
                                          LAUV_SOURCE_DIR "/config");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-rt-loop: configuration: %s\n", e.what());
-    return 2;
+    return cli::kExitConfig;
   }
   config.mode = daemon::RunMode::kRealtime;
   config.duration = duration;
@@ -124,9 +130,12 @@ int main(int argc, char** argv) {
   try {
     sim = std::make_unique<daemon::Simulation>(config, scenario);
     dds = std::make_unique<daemon::DdsInterface>(config, outgoing, commands, &gate);
+  } catch (const dds::DdsError& e) {
+    std::fprintf(stderr, "lauvsim-rt-loop: cannot start: %s\n", e.what());
+    return cli::kExitUnavailable;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-rt-loop: cannot start: %s\n", e.what());
-    return 1;
+    return cli::kExitFailed;
   }
   daemon::LoopRunner runner(
       config, *sim, control,
@@ -247,7 +256,7 @@ int main(int argc, char** argv) {
   }
   if (!json_path.empty()) {
     if (!rt_tests::write_json(json_path, j))
-      return 1;
+      return cli::kExitCantCreate;
   }
-  return 0;
+  return cli::kExitOk;
 }

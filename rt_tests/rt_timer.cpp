@@ -5,7 +5,6 @@
 // the other. Prints both and their ratio; writes JSON with --json.
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "lauv/cli/command_line.hpp"
 #include "lauv/platform/latency_histogram.hpp"
 #include "lauv/platform/memory_lock.hpp"
 #include "lauv/platform/periodic_timer.hpp"
@@ -122,17 +122,23 @@ std::optional<lauv::rt_tests::CyclictestHistogram> run_cyclictest(int priority, 
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = lauv::cli;
   CLI::App app{
-      "PeriodicTimer wake-up latency against cyclictest (same priority, interval, duration)"};
+      "PeriodicTimer wake-up latency against cyclictest (same priority, interval, duration)",
+      "lauvsim-rt-timer"};
+  cli::use_conventions(app,
+                       "0 measured, 1 nothing measured, 64 usage, 73 cannot create an output file");
   int priority = 80, interval_us = 1000, duration_s = 10;
   std::string json_path, hist_prefix;
   app.add_option("--priority", priority, "SCHED_FIFO priority")->check(CLI::Range(1, 99));
   app.add_option("--interval-us", interval_us, "period, us")->check(CLI::Range(50, 1'000'000));
   app.add_option("--duration", duration_s, "seconds per measurement")->check(CLI::Range(1, 86400));
-  app.add_option("--json", json_path, "write the figures as JSON");
+  app.add_option("--json", json_path, "write the figures as JSON")
+      ->check(cli::output_file("--json"));
   app.add_option("--histograms", hist_prefix,
                  "write PREFIX-ours.hist and PREFIX-cyclictest.hist (cyclictest -h format)");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
 
   std::printf(
       "lauvsim-rt-timer: priority %d, interval %d us, %d s each (ours first, then cyclictest)\n",
@@ -169,7 +175,7 @@ int main(int argc, char** argv) {
   }
   if (!json_path.empty()) {
     if (!lauv::rt_tests::write_json(json_path, j))
-      return 1;
+      return cli::kExitCantCreate;
   }
-  return ours.stats.samples > 0 ? 0 : 1;
+  return ours.stats.samples > 0 ? cli::kExitOk : cli::kExitFailed;
 }

@@ -89,7 +89,7 @@ std::optional<int> configure(const DaemonOptions& o, DaemonConfig& config, Scena
     std::fprintf(stderr, "lauvsimd: invalid vehicle file: %s\n", e.what());
     return kExitConfig;
   } catch (const model::ConfigFileError& e) {
-    if (e.file() == "command line") {  // a value of an option: the usage's error
+    if (e.from_command_line()) {
       std::fprintf(stderr, "lauvsimd: invalid option: %s: %s\n", e.key().c_str(),
                    e.problem().c_str());
       return kExitUsage;
@@ -160,8 +160,9 @@ std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
 
 /// Builds what the run needs; false, with the reason logged, if something
 /// cannot be had.
-bool acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenario,
-             const DaemonOptions& options) {
+/// nullopt when every resource is there, else the exit code of the first missing one (logged).
+std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenario,
+                           const DaemonOptions& options) {
   if (!options.json_summary.empty()) {
     // Opened now, like the trace: a path that cannot be written is found
     // before the run, not after it.
@@ -169,35 +170,40 @@ bool acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenar
     if (!r.json_summary) {
       spdlog::error("cannot start: cannot write the JSON summary '{}': {}",
                     options.json_summary.string(), std::strerror(errno));
-      return false;
+      return kExitCantCreate;
     }
   }
   try {
     r.sim = std::make_unique<Simulation>(config, scenario);
-    if (!options.trace.empty()) {
-      r.trace = std::make_unique<TraceWriter>(options.trace, vehicle_names(config));
-      r.truth = std::make_unique<platform::SpscQueue<TruthSample>>(kTruthQueue);
-    }
   } catch (const std::exception& e) {
     spdlog::error("cannot start: {}", e.what());
-    return false;
+    return kExitFailed;
+  }
+  if (!options.trace.empty()) {
+    try {
+      r.trace = std::make_unique<TraceWriter>(options.trace, vehicle_names(config));
+      r.truth = std::make_unique<platform::SpscQueue<TruthSample>>(kTruthQueue);
+    } catch (const std::exception& e) {
+      spdlog::error("cannot start: {}", e.what());
+      return kExitCantCreate;
+    }
   }
   if (!config.dds.enabled)
-    return true;
+    return std::nullopt;
   try {
     r.outgoing = std::make_unique<platform::SpscQueue<drivers::OutgoingSample>>(kOutgoingQueue);
     r.outgoing_sink = std::make_unique<QueueSink>(*r.outgoing, config.mode != RunMode::kRealtime);
     r.dds = std::make_unique<DdsInterface>(config, *r.outgoing, r.commands, &r.gate);
   } catch (const std::exception& e) {
     spdlog::critical("cannot start the DDS side (domain {}): {}", config.dds.domain, e.what());
-    return false;
+    return kExitUnavailable;
   }
   if (!options.record.empty()) {
     try {
       r.recorder = start_recording(config, r.dds->participant(), options.record);
     } catch (const std::exception& e) {
       spdlog::critical("cannot record to '{}': {}", options.record.string(), e.what());
-      return false;
+      return kExitCantCreate;
     }
     spdlog::info(
         "recording every DDS sample to {} (valid up to the last chunk, flushed every second, "
@@ -208,7 +214,7 @@ bool acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenar
                config.dds.profile.empty() ? std::string("loopback profile (lo, no multicast)")
                                           : "profile " + config.dds.profile.string(),
                config.vehicles.size());
-  return true;
+  return std::nullopt;
 }
 
 // --- the summary -------------------------------------------------------------
@@ -294,7 +300,7 @@ int run(const DaemonConfig& config, const DaemonOptions& options, RunResources& 
     output.join();
     if (r.dds)
       r.dds->join();
-    return kExitFailure;
+    return kExitUnavailable;
   }
   if (config.mode == RunMode::kRealtime && rt.degraded()) {
     spdlog::warn(
@@ -340,13 +346,13 @@ int run(const DaemonConfig& config, const DaemonOptions& options, RunResources& 
   summary.write_text(stdout);
   if (!options.json_summary.empty() &&
       !write_json_summary(summary, r.json_summary, options.json_summary))
-    return kExitFailure;
+    return kExitCantCreate;
   spdlog::info("state-hash: {}", summary.state_hash);
   if (r.loop_log.dropped() > 0)
     spdlog::warn("{} loop log event(s) dropped (log queue full)", r.loop_log.dropped());
   const bool lockstep_failed = r.dds && r.dds->lockstep_failed();
   return pump.failed() || r.control.failed.load() || lockstep_failed || recording_failed
-             ? kExitFailure
+             ? kExitFailed
              : kExitOk;
 }
 
@@ -388,12 +394,12 @@ int run_daemon(const DaemonOptions& options) {
     for (const auto& refusal : rt.refusals)
       spdlog::critical("real-time refused: {}", refusal);
     spdlog::critical("loop.realtime is 'required': refusing to start");
-    return kExitFailure;
+    return kExitUnavailable;
   }
 
   RunResources resources;
-  if (!acquire(resources, config, scenario, options))
-    return kExitFailure;
+  if (const std::optional<int> code = acquire(resources, config, scenario, options))
+    return *code;
   return run(config, options, resources, rt, *notifier, signals);
 }
 

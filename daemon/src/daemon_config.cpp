@@ -36,16 +36,6 @@ drivers::ActuatorDriverConfig actuator_config(const VehicleConfig& v, platform::
   return c;
 }
 
-std::string vehicle_name_problem(const std::string& name) {
-  // It prefixes the vehicle's DDS topic names, where Cyclone allows letters,
-  // digits and '_' (no '-'), and fills the 31 characters of the sample header.
-  if (name.empty() || name.size() > 31 || !std::isalpha(static_cast<unsigned char>(name[0])) ||
-      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-          std::string::npos)
-    return "must be 1..31 letters, digits and '_', starting with a letter (it names DDS topics)";
-  return "";
-}
-
 std::string duplicate_vehicle_problem(const std::vector<VehicleConfig>& v, std::size_t i) {
   for (std::size_t j = 0; j < i && i < v.size(); ++j)
     if (v[j].name == v[i].name)

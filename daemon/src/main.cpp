@@ -1,16 +1,22 @@
 // lauvsimd: the simulator daemon. See lauv/daemon/daemon.hpp and docs/.
-#include <CLI/CLI.hpp>
-
+#include "lauv/cli/command_line.hpp"
 #include "lauv/daemon/daemon.hpp"
 
 int main(int argc, char** argv) {
   using namespace lauv::daemon;
-  CLI::App app{
-      "lauvsimd: deterministic real-time simulator of LAUV-class AUVs.\n"
-      "Exit codes: 0 ok, 1 could not start, 64 usage error, 78 invalid configuration."};
+  namespace cli = lauv::cli;
+  CLI::App app{"lauvsimd: deterministic real-time simulator of LAUV-class AUVs.", "lauvsimd"};
+  cli::use_conventions(app,
+                       "0 finished, 1 the run failed, 64 usage, 66 no such input file, 69 DDS or "
+                       "real time unavailable, 73 cannot create an output file, 78 invalid "
+                       "configuration");
+  // Every value's default is the configuration file's: there is none to show here.
+  app.option_defaults()->always_capture_default(false);
   DaemonOptions o;
   std::string mode, config, scenario, trace, summary;
-  app.add_option("--config", config, "Daemon configuration (YAML)")->required();
+  app.add_option("--config", config, "Daemon configuration (YAML)")
+      ->required()
+      ->check(cli::input_file("--config"));
   app.add_option("--mode", mode, "Run mode, overrides the file")
       ->check(CLI::IsMember({"realtime", "fast", "lockstep"}));
   // Values are checked with the file's by the configuration's rules (daemon_config.hpp).
@@ -19,20 +25,18 @@ int main(int argc, char** argv) {
   auto* duration =
       app.add_option("--duration", o.duration.emplace(), "Sim time to run, s (0: until stopped)");
   auto* seed = app.add_option("--seed", o.seed.emplace(), "Master seed, overrides the file");
-  app.add_option("--scenario", scenario, "Scenario file of timed actuator commands");
-  auto* domain =
-      app.add_option("--domain", o.domain.emplace(), "DDS domain id (0..232), overrides the file");
+  app.add_option("--scenario", scenario, "Scenario file of timed actuator commands")
+      ->check(cli::input_file("--scenario"));
+  auto* domain = app.add_option("--domain", o.domain.emplace(), "DDS domain id, overrides the file")
+                     ->check(cli::domain_id());
   std::string record;
   app.add_option("--record", record,
                  "Record every published and received DDS sample to this MCAP file");
   app.add_option("--trace", trace, "Write the ground-truth trajectory to this CSV file");
   app.add_option("--json-summary", summary, "Write the exit summary to this JSON file");
   app.add_flag("--check-config", o.check_config, "Validate the configuration and exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  }
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
   o.config = config;
   if (!mode.empty())
     o.mode = parse_run_mode(mode);

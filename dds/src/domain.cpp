@@ -30,7 +30,17 @@ std::string cyclone_config_xml(const DomainConfig& c) {
   return x.str();
 }
 
+std::string domain_id_problem(std::uint64_t id) {
+  if (id <= kMaxDomainId)
+    return "";
+  return "is out of range 0.." + std::to_string(kMaxDomainId) +
+         " (Cyclone's default port mapping, 7400 + 250 x domain id, has no ports above it)";
+}
+
 Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_id) {
+  if (const std::string problem = domain_id_problem(config.domain_id); !problem.empty())
+    throw DdsError("use domain " + std::to_string(config.domain_id) + ", which " + problem,
+                   DDS_RETCODE_BAD_PARAMETER);
   const std::string xml = cyclone_config_xml(config);
   domain_ = dds_create_domain(config.domain_id, xml.c_str());
   if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET)

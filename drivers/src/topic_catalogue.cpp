@@ -62,4 +62,15 @@ const dds::TopicSpec* find_topic(std::string_view name) {
   return nullptr;
 }
 
+std::string vehicle_name_problem(std::string_view name) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  const auto allowed = [&](char c) { return letter(c) || (c >= '0' && c <= '9') || c == '_'; };
+  if (name.empty() || name.size() > 31 || !letter(name.front()))
+    return "must be 1..31 letters, digits and '_', starting with a letter (it names DDS topics)";
+  for (char c : name)
+    if (!allowed(c))
+      return "must be 1..31 letters, digits and '_', starting with a letter (it names DDS topics)";
+  return "";
+}
+
 }  // namespace lauv::drivers

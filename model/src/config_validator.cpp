@@ -36,7 +36,7 @@ void ConfigValidator::fail(const char* key, const std::string& problem) const {
   const std::string dotted = child(key);
   const auto o = origin_.overrides.find(dotted);
   if (o != origin_.overrides.end())
-    throw ConfigFileError("command line", 0, o->second, problem);
+    throw ConfigFileError(ConfigFileError::kCommandLine, 0, o->second, problem);
   int line = origin_.line(dotted);
   // Not in the file: the section that lacks it (the top: line 1). A struct
   // that was never read (parameters edited in memory) has no lines at all.

@@ -194,7 +194,7 @@ TEST_F(Bridge, RejectsBadConfigurationsAtTheirLineAndKey) {
     auto b = start_bridge(dir_, text, 166, 167, {}, name);
     const auto s = b->wait();
     ASSERT_TRUE(s);
-    EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
+    EXPECT_TRUE(s->exited && s->code == 78) << s->describe();  // EX_CONFIG
     const std::string where = (dir_.path() / (name + ".yaml")).string() + ":" +
                               std::to_string(line_of(text, c.to)) + ": " + c.key + ": ";
     EXPECT_NE(b->err().find(where + c.message), std::string::npos) << where << "\n" << b->err();
@@ -203,7 +203,7 @@ TEST_F(Bridge, RejectsBadConfigurationsAtTheirLineAndKey) {
   auto b = start_bridge(dir_, shore_bridge_text(), 166, 166, {}, "same-domains");
   const auto s = b->wait();
   ASSERT_TRUE(s);
-  EXPECT_TRUE(s->exited && s->code == 2) << s->describe();
+  EXPECT_TRUE(s->exited && s->code == 64) << s->describe();  // EX_USAGE
   EXPECT_NE(
       b->err().find("command line: --shore-domain: the vehicle and shore domains must differ"),
       std::string::npos)

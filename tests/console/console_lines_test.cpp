@@ -174,14 +174,17 @@ TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
   stop_and_expect_exit_0(*d);
 }
 
-// Bad use: a clear line and exit 2, with nothing half started.
-TEST_F(ConsoleLines, RefusesBadUseWithExitCode2) {
+// Bad use: a clear line and exit 64 (EX_USAGE), with nothing half started.
+TEST_F(ConsoleLines, RefusesBadUseWithExitCode64) {
   struct Case {
     std::vector<std::string> args;
     std::string message;
   };
   const std::vector<Case> cases{
-      {{"--lines", "--vehicle", "lauv-1"}, "'lauv-1' is not a vehicle name"},
+      {{"--lines", "--vehicle", "lauv-1"}, "vehicle name 'lauv-1' must be"},
+      {{"--abort", "_x"}, "vehicle name '_x' must be"},  // the docs: starting with a letter
+      {{"--abort", "1bad"}, "vehicle name '1bad' must be"},
+      {{"--lines", "--domain", "233"}, "domain id 233 is out of range 0..232"},
       {{}, "not a terminal; use --lines"},  // stdout is a file here
       {{"--lines", "--abort", "lauv_1"}, "excludes"},
       {{"--lines", "--duration", "nan"}, "'nan' is not within [0"},
@@ -197,7 +200,7 @@ TEST_F(ConsoleLines, RefusesBadUseWithExitCode2) {
     auto p = start_console(args, "bad-" + std::to_string(i++));
     const auto s = p->wait();
     ASSERT_TRUE(s);
-    EXPECT_TRUE(s->exited && s->code == 2) << s->describe() << " for " << c.message;
+    EXPECT_TRUE(s->exited && s->code == 64) << s->describe() << " for " << c.message;
     EXPECT_NE((p->err() + p->out()).find(c.message), std::string::npos)
         << "stderr: " << p->err() << "\nstdout: " << p->out();
   }

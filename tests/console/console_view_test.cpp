@@ -107,15 +107,6 @@ TEST(VehicleView, RefusesMoreBeaconIdsThanAnLblNetworkHas) {
   EXPECT_EQ(v.lbl[1000].count, 2u);
 }
 
-TEST(VehicleName, LettersDigitsAndUnderscoreUpTo31) {
-  EXPECT_TRUE(valid_vehicle_name("lauv_1"));
-  EXPECT_TRUE(valid_vehicle_name(std::string(31, 'a')));
-  EXPECT_FALSE(valid_vehicle_name(std::string(32, 'a')));
-  EXPECT_FALSE(valid_vehicle_name(""));
-  EXPECT_FALSE(valid_vehicle_name("lauv-1"));
-  EXPECT_FALSE(valid_vehicle_name("lauv/1"));
-}
-
 TEST(VehicleView, SimTimeIsTheNewestOfItsStreams) {
   VehicleView v;
   EXPECT_DOUBLE_EQ(v.sim_time_s(), -1.0);

@@ -57,14 +57,16 @@ TEST_F(LauvsimdConfigError, ValidConfigurationRuns) {
 }
 
 // An output the run cannot write is found before the run, not after it
-// (issue 16, point 6): exit 1 at once, nothing simulated.
+// (issue 16, point 6): exit 73 (EX_CANTCREAT) at once, nothing simulated.
 TEST_F(LauvsimdConfigError, UnwritableJsonSummaryIsRefusedAtStart) {
   const auto config = dir_.write("config.yaml", default_config_text());
   const std::string bad = (dir_ / "no" / "such" / "dir" / "summary.json").string();
   const auto start = std::chrono::steady_clock::now();
   const RunResult r = run_lauvsimd(dir_.path(), {"--config", config.string(), "--mode", "realtime",
                                                  "--duration", "30", "--json-summary", bad});
-  EXPECT_TRUE(r.status.exited && r.status.code == 1) << r.status.describe() << "\n" << r.err;
+  EXPECT_TRUE(r.status.exited && r.status.code == 73)  // EX_CANTCREAT
+      << r.status.describe() << "\n"
+      << r.err;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << "it ran first";
   EXPECT_NE(r.err.find("cannot write the JSON summary '" + bad + "'"), std::string::npos) << r.err;
   EXPECT_EQ(state_hash_of(r.out), "") << r.out;
@@ -167,12 +169,13 @@ TEST_F(LauvsimdConfigError, ScenarioThrusterOutOfRange) {
                  scenario);
 }
 
+// A file named on the command line is missing: EX_NOINPUT, naming the option.
+// A file the configuration names is the configuration's error (78, above).
 TEST_F(LauvsimdConfigError, MissingConfigurationFile) {
   const std::string missing = (dir_ / "nowhere.yaml").string();
   const RunResult r = run_lauvsimd(dir_.path(), {"--config", missing, "--mode", "fast"});
-  EXPECT_TRUE(r.status.exited && r.status.code == 78) << r.status.describe() << "\n" << r.err;
-  EXPECT_NE(r.err.find(missing + ": cannot read the configuration file"), std::string::npos)
-      << r.err;
+  EXPECT_TRUE(r.status.exited && r.status.code == 66) << r.status.describe() << "\n" << r.err;
+  EXPECT_NE(r.err.find("--config: " + missing + ": no such file"), std::string::npos) << r.err;
 }
 
 TEST_F(LauvsimdConfigError, BadCommandLineExits64) {

@@ -79,11 +79,11 @@ class LauvsimdRealtimeRefused : public ::testing::Test {
   fs::path vehicle_, exe_;
 };
 
-TEST_F(LauvsimdRealtimeRefused, RequiredWithoutSchedFifoExits1AndSaysWhatToDo) {
+TEST_F(LauvsimdRealtimeRefused, RequiredWithoutSchedFifoExitsUnavailableAndSaysWhatToDo) {
   auto p = run("required", false);
   const auto status = p->poll();
   ASSERT_TRUE(status);
-  EXPECT_TRUE(status->exited && status->code == 1) << status->describe() << "\n" << p->err();
+  EXPECT_TRUE(status->exited && status->code == 69) << status->describe() << "\n" << p->err();
   const std::string err = p->err();
   for (const char* what :
        {"SCHED_FIFO", "RLIMIT_RTPRIO is 0", "LimitRTPRIO", "CAP_SYS_NICE", "refusing to start"}) {
@@ -92,11 +92,11 @@ TEST_F(LauvsimdRealtimeRefused, RequiredWithoutSchedFifoExits1AndSaysWhatToDo) {
   EXPECT_EQ(state_hash_of(p->out()), "") << "it ran";
 }
 
-TEST_F(LauvsimdRealtimeRefused, RequiredWithoutMemoryLockExits1AndSaysWhatToDo) {
+TEST_F(LauvsimdRealtimeRefused, RequiredWithoutMemoryLockExitsUnavailableAndSaysWhatToDo) {
   auto p = run("required", true);
   const auto status = p->poll();
   ASSERT_TRUE(status);
-  EXPECT_TRUE(status->exited && status->code == 1) << status->describe() << "\n" << p->err();
+  EXPECT_TRUE(status->exited && status->code == 69) << status->describe() << "\n" << p->err();
   const std::string err = p->err();
   EXPECT_NE(err.find("real-time refused: cannot lock memory with mlockall"), std::string::npos)
       << err;

@@ -83,4 +83,19 @@ TEST(DeviceCatalogue, EveryDeviceBuildsItsDriverWithItsNameAndStream) {
 }
 
 }  // namespace
+// One rule for every file and program (the daemon's vehicles, the bridge's,
+// the autopilot's and the console's options): what Cyclone takes as a topic
+// prefix and Header.vehicle holds.
+TEST(VehicleName, LettersDigitsAndUnderscoreFromALetterUpTo31) {
+  EXPECT_EQ(vehicle_name_problem("lauv_1"), "");
+  EXPECT_EQ(vehicle_name_problem("L"), "");
+  EXPECT_EQ(vehicle_name_problem(std::string(31, 'a')), "");
+  for (const std::string& bad : {std::string(32, 'a'), std::string(), std::string("lauv-1"),
+                                 std::string("lauv/1"), std::string("1bad"), std::string("_x"),
+                                 std::string("lauv 1"), std::string("lauv\xc3\xa9")}) {
+    EXPECT_NE(vehicle_name_problem(bad).find("starting with a letter"), std::string::npos)
+        << "'" << bad << "'";
+  }
+}
+
 }  // namespace lauv::drivers

@@ -121,10 +121,10 @@ TEST_F(RecordInfoCli, NotAnMcapFileAndNoFileAreErrors) {
   const CliRun r = lauvsim("record-info '" + text.string() + "'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("not an MCAP file"), std::string::npos) << r.out;
-  EXPECT_EQ(lauvsim("record-info").exit_code, 2);
+  EXPECT_EQ(lauvsim("record-info").exit_code, 64);  // EX_USAGE: no file named
   const CliRun missing = lauvsim("record-info '" + (dir_ / "missing.mcap").string() + "'");
-  EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.out.find("missing.mcap"), std::string::npos) << missing.out;
+  EXPECT_EQ(missing.exit_code, 66);  // EX_NOINPUT
+  EXPECT_NE(missing.out.find("missing.mcap: no such file"), std::string::npos) << missing.out;
 }
 
 }  // namespace

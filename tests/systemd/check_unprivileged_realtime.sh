@@ -3,7 +3,7 @@
 # relies on LimitRTPRIO=90 and LimitMEMLOCK=infinity instead. This runs the
 # daemon the way the unit does -- an unprivileged user, empty bounding set,
 # no new privileges, those rlimits, also inside a user namespace like
-# PrivateUsers=yes -- with loop.realtime: required, so it exits 1 unless it
+# PrivateUsers=yes -- with loop.realtime: required, so it exits 69 unless it
 # gets SCHED_FIFO 80 and mlockall. The controls take each rlimit away and
 # expect the refusal, so the check can fail.
 #   check_unprivileged_realtime.sh LAUVSIMD_BINARY CONFIG_DIR
@@ -66,7 +66,7 @@ if ! prlimit --rtprio=90:90 --memlock=unlimited:unlimited true 2>/dev/null; then
   echo "CAP_SYS_RESOURCE); this process has RTPRIO $(ulimit -Hr) and MEMLOCK $(ulimit -Hl) KiB."
   memlock=$(ulimit -Hl)
   if [[ $memlock != unlimited ]] && ((memlock < 65536)); then
-    run no-memlock 1 --memlock=$((memlock * 1024)) --
+    run no-memlock 69 --memlock=$((memlock * 1024)) --
     grep -q 'mlockall' "$tmp/no-memlock.log" || bad "no-memlock: the refusal does not name mlockall"
   fi
   ((fail == 0)) || exit 1
@@ -79,9 +79,9 @@ if unshare --user --map-current-user true 2>/dev/null; then
 else
   echo "== unit-limits-userns: not run (no unprivileged user namespaces here)"
 fi
-run no-rtprio 1 --rtprio=0 --memlock=unlimited --
+run no-rtprio 69 --rtprio=0 --memlock=unlimited --
 grep -q 'RLIMIT_RTPRIO' "$tmp/no-rtprio.log" || bad "no-rtprio: the refusal does not name RLIMIT_RTPRIO"
-run rtprio-below-priority 1 --rtprio=79 --memlock=unlimited --
-run no-memlock 1 --rtprio=90 --memlock=65536 --
+run rtprio-below-priority 69 --rtprio=79 --memlock=unlimited --
+run no-memlock 69 --rtprio=90 --memlock=65536 --
 grep -q 'mlockall' "$tmp/no-memlock.log" || bad "no-memlock: the refusal does not name mlockall"
 exit $fail

@@ -2,3 +2,17 @@
 lauv_add_test(tools_lauvsim_cli_test SOURCES lauvsim_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(tools_lauvsim_cli_test PRIVATE LAUVSIM_EXE="$<TARGET_FILE:lauvsim>")
 add_dependencies(tools_lauvsim_cli_test lauvsim)
+
+# Every program against docs/cli.md: the exit code of each bad start, and each --help shown.
+add_test(NAME tools.cli_conventions
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions_test.py
+                 ${PROJECT_SOURCE_DIR}/docs/cli.md ${PROJECT_SOURCE_DIR}
+                 lauvsimd=$<TARGET_FILE:lauvsimd>
+                 lauvsim=$<TARGET_FILE:lauvsim>
+                 lauvsim-autopilot=$<TARGET_FILE:lauvsim-autopilot>
+                 lauvsim-bridge=$<TARGET_FILE:lauvsim-bridge>
+                 lauvsim-console=$<TARGET_FILE:lauvsim-console>
+                 lauvsim-rt-timer=$<TARGET_FILE:lauvsim-rt-timer>
+                 lauvsim-rt-loop=$<TARGET_FILE:lauvsim-rt-loop>
+                 lauvsim-rt-dds=$<TARGET_FILE:lauvsim-rt-dds>)
+set_tests_properties(tools.cli_conventions PROPERTIES TIMEOUT 300)

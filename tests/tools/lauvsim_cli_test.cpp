@@ -236,7 +236,7 @@ TEST_F(LauvsimCli, StabilityWithoutEquilibriumExitsOne) {
   EXPECT_FALSE(j.at("equilibrium").get<bool>());
 }
 
-TEST_F(LauvsimCli, BadArgumentsExitTwoWithAMessage) {
+TEST_F(LauvsimCli, BadArgumentsExitUsageWithAMessage) {
   const std::string v = kVehicle;
   const std::vector<std::vector<std::string>> cases = {
       {},
@@ -250,7 +250,6 @@ TEST_F(LauvsimCli, BadArgumentsExitTwoWithAMessage) {
       {"trim", "--vehicle", v, "--thrust", "NaN", "--ds", "0"},
       {"trim", "--vehicle", v, "--thrust", "8.5", "--ds", "0", "--zg", "inf"},
       {"trim", "--vehicle", v, "--thrust", "8.5", "--ds", "0", "--frobnicate"},
-      {"trim", "--vehicle", (dir_ / "missing.yaml").string(), "--thrust", "8.5", "--ds", "0"},
       {"stability", "--vehicle", v, "--thrust", "8.5", "--ds", "0"},
       {"stability", "--vehicle", v, "--thrust", "8.5", "--ds", "0", "--search", "5:-5"},
       {"stability", "--vehicle", v, "--thrust", "8.5", "--ds", "0", "--search", "1:1"},
@@ -265,9 +264,14 @@ TEST_F(LauvsimCli, BadArgumentsExitTwoWithAMessage) {
       line += a + " ";
     }
     const RunResult r = run(args);
-    EXPECT_EQ(r.exit_code, 2) << line << "\n" << r.out << r.err;
+    EXPECT_EQ(r.exit_code, 64) << line << "\n" << r.out << r.err;
     EXPECT_FALSE(r.err.empty()) << line;
   }
+  // A vehicle file that is not there is not a usage error but EX_NOINPUT.
+  const std::string missing = (dir_ / "missing.yaml").string();
+  const RunResult r = run({"trim", "--vehicle", missing, "--thrust", "8.5", "--ds", "0"});
+  EXPECT_EQ(r.exit_code, 66) << r.err;
+  EXPECT_NE(r.err.find("--vehicle: " + missing + ": no such file"), std::string::npos) << r.err;
 }
 
 TEST_F(LauvsimCli, InvalidVehicleFileExits78) {
@@ -344,7 +348,7 @@ TEST_F(LauvsimCli, SimulateWritesOneCsvRowPerStepAndRejectsBadInput) {
     std::vector<std::string> args = {"simulate", "--vehicle", kVehicle, "--duration", "1"};
     args.insert(args.end(), bad.begin(), bad.end());
     const RunResult r = run(args);
-    EXPECT_EQ(r.exit_code, 2) << bad[0] << " " << bad[1] << "\n" << r.err;
+    EXPECT_EQ(r.exit_code, 64) << bad[0] << " " << bad[1] << "\n" << r.err;
   }
 }
 

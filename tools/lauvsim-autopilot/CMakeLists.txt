@@ -21,5 +21,5 @@ add_executable(lauvsim-autopilot
   summary_report.cpp
 )
 target_link_libraries(lauvsim-autopilot PRIVATE
-  lauv::autopilot lauv::topics CLI11::CLI11 nlohmann_json::nlohmann_json lauv::build_flags)
+  lauv::autopilot lauv::topics lauv::cli nlohmann_json::nlohmann_json lauv::build_flags)
 install(TARGETS lauvsim-autopilot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

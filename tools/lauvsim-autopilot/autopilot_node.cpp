@@ -11,6 +11,7 @@
 
 #include "lauv/autopilot/autopilot.hpp"
 #include "lauv/autopilot/estimator.hpp"
+#include "lauv/dds/dds_error.hpp"
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 #include "summary_report.hpp"
@@ -279,7 +280,7 @@ int Node::finish(int code, const std::string& result, const std::string& reason)
       write_json_summary(o_.json_summary, autopilot_, run_);
     } catch (const std::exception& e) {
       std::cerr << "lauvsim-autopilot: " << e.what() << "\n";
-      return kExitFailure;
+      return cli::kExitCantCreate;
     }
   }
   return code;
@@ -390,6 +391,9 @@ int run_node(const NodeOptions& options, const std::atomic<bool>& stop) {
   try {
     Node node(options);
     return node.run(stop);
+  } catch (const dds::DdsError& e) {  // the participant, its domain or a topic
+    std::cerr << "lauvsim-autopilot: " << e.what() << "\n";
+    return cli::kExitUnavailable;
   } catch (const std::exception& e) {
     std::cerr << "lauvsim-autopilot: " << e.what() << "\n";
     return kExitFailure;

@@ -12,14 +12,15 @@
 #include "lauv/autopilot/control_laws.hpp"
 #include "lauv/autopilot/mission.hpp"
 #include "lauv/autopilot/plant_model.hpp"
+#include "lauv/cli/exit_code.hpp"
 #include "lauv/dds/domain.hpp"
 
 namespace lauv::autopilot {
 
-inline constexpr int kExitComplete = 0;
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitUsage = 64;
-inline constexpr int kExitBadMission = 78;
+// Exit codes (every program's, docs/cli.md).
+inline constexpr int kExitComplete = cli::kExitOk;
+inline constexpr int kExitFailure = cli::kExitFailed;
+inline constexpr int kExitBadMission = cli::kExitConfig;
 
 struct NodeOptions {
   dds::DomainConfig domain;

@@ -1,17 +1,16 @@
 // lauvsim-autopilot: the example controller. Flies a mission file against the
 // simulator (or the vehicle) from the sensor topics alone; see
-// docs/autopilot.md. Exit codes: 0 mission complete, 1 failure, 64 usage,
-// 78 bad mission, controller or vehicle file.
+// docs/autopilot.md; its exit codes are every program's (docs/cli.md).
 #include <signal.h>
 
-#include <CLI/CLI.hpp>
 #include <atomic>
-#include <cctype>
 #include <iostream>
 
 #include "autopilot_node.hpp"
 #include "lauv/autopilot/controller_file.hpp"
 #include "lauv/autopilot/mission.hpp"
+#include "lauv/cli/command_line.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 
 namespace {
 
@@ -22,59 +21,55 @@ extern "C" void on_signal(int) {
   g_stop.store(true);
 }
 
-std::string check_vehicle_name(const std::string& s) {
-  if (s.empty() || s.size() > 31)
-    return "must be 1 to 31 characters";
-  for (char c : s) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
-      return "letters, digits and '_' only (it prefixes DDS topic names)";
-  }
-  return "";
+std::string check_controller_name(const std::string& s) {
+  // The daemon's lockstep.controllers takes 1..31 characters; the
+  // vehicle-name rule keeps the name printable in its logs.
+  return lauv::drivers::vehicle_name_problem(s).empty()
+             ? ""
+             : "controller name '" + s + "' " + lauv::drivers::vehicle_name_problem(s);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace lauv::autopilot;
-  CLI::App app{
-      "lauvsim-autopilot: example controller flying a mission from the simulated sensors.\n"
-      "Exit codes: 0 mission complete, 1 failure, 64 usage error, 78 bad mission, controller or "
-      "vehicle file."};
+  namespace cli = lauv::cli;
+  CLI::App app{"lauvsim-autopilot: example controller flying a mission from the simulated sensors.",
+               "lauvsim-autopilot"};
+  cli::use_conventions(app,
+                       "0 mission complete, 1 the mission failed, 64 usage, 66 no such input file, "
+                       "69 DDS unavailable, 73 cannot create an output file, 78 invalid mission, "
+                       "controller or vehicle file");
   NodeOptions o;
   std::string mission, profile, controller, vehicle_file, summary;
-  app.add_option("--domain", o.domain.domain_id, "DDS domain id")
-      ->check(CLI::Range(0u, 232u))
-      ->capture_default_str();
+  app.add_option("--domain", o.domain.domain_id, "DDS domain id")->check(cli::domain_id());
   app.add_option("--dds-profile", profile,
                  "Cyclone DDS XML profile (default: the built-in loopback profile)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--vehicle", o.vehicle, "Vehicle name (topic prefix)")
-      ->check(check_vehicle_name)
-      ->capture_default_str();
-  app.add_option("--mission", mission, "Mission file (YAML)")->required();
+      ->check(cli::input_file("--dds-profile"));
+  app.add_option("--vehicle", o.vehicle, "Vehicle name (topic prefix)")->check(cli::vehicle_name());
+  app.add_option("--mission", mission, "Mission file (YAML)")
+      ->required()
+      ->check(cli::input_file("--mission"));
   app.add_option("--name", o.controller, "Controller name for the lock-step protocol")
-      ->check(check_vehicle_name)
-      ->capture_default_str();
+      ->check(check_controller_name);
   app.add_flag("--lockstep", o.lockstep, "Follow the daemon's lock-step protocol");
   app.add_option("--control-rate", o.control_rate, "Control steps per second of sim time")
-      ->check(CLI::Range(0.1, 1000.0))
-      ->capture_default_str();
+      ->check(CLI::Range(0.1, 1000.0));
   app.add_option("--data-timeout", o.data_timeout,
                  "Wall seconds without sensor data before giving up")
-      ->check(CLI::Range(0.1, 3600.0))
-      ->capture_default_str();
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--controller", controller,
                  "Controller file (YAML): the gains and plant numbers. Wins over the mission's "
-                 "controller key; with neither, the LAUV's compiled-in defaults");
+                 "controller key; with neither, the LAUV's compiled-in defaults")
+      ->check(cli::input_file("--controller"));
   app.add_option("--vehicle-file", vehicle_file,
                  "Vehicle file whose surge damping, thrust, rpm and fin limit replace the "
-                 "controller file's plant section");
-  app.add_option("--json-summary", summary, "Write the summary to this JSON file");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitComplete : kExitUsage;
-  }
+                 "controller file's plant section")
+      ->check(cli::input_file("--vehicle-file"));
+  app.add_option("--json-summary", summary, "Write the summary to this JSON file")
+      ->check(cli::output_file("--json-summary"));
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
   o.domain.profile = profile;
   o.json_summary = summary;
   try {

@@ -14,6 +14,6 @@ add_executable(lauvsim-bridge
   bridge.cpp
 )
 target_link_libraries(lauvsim-bridge PRIVATE
-  lauv_bridge_config lauv::topics CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog
+  lauv_bridge_config lauv::topics lauv::cli nlohmann_json::nlohmann_json spdlog::spdlog
   lauv::build_flags)
 install(TARGETS lauvsim-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,17 +10,6 @@
 
 namespace lauv::bridge {
 
-std::string vehicle_name_problem(const std::string& name) {
-  // It prefixes the per-vehicle topic names, where Cyclone allows letters,
-  // digits and '_', and fills Header.vehicle (string<31>).
-  if (name.empty() || name.size() > 31 ||
-      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-          std::string::npos)
-    return "must be 1..31 letters, digits and '_' (it names DDS topics; Header.vehicle is "
-           "string<31>)";
-  return "";
-}
-
 std::string route_problem(const std::string& topic, ToWhere to) {
   const dds::TopicSpec* spec = drivers::find_topic(topic);
   if (spec == nullptr)

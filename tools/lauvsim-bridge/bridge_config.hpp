@@ -20,6 +20,7 @@
 
 #include "lauv/dds/domain.hpp"
 #include "lauv/dds/topics.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/model/config_field.hpp"
 
 namespace lauv::bridge {
@@ -82,8 +83,6 @@ BridgeConfig parse_config(const std::string& yaml_text, const std::string& sourc
 // ---------------------------------------------------------------------------
 // The declaration.
 
-/// "" if `name` can name the vehicle's DDS topics (1..31 letters, digits, '_').
-std::string vehicle_name_problem(const std::string& name);
 /// "" if `topic` is in the catalogue and the daemon publishes it (to the
 /// shore) or subscribes to it (to the vehicle), else why not.
 std::string route_problem(const std::string& topic, ToWhere to);
@@ -130,9 +129,9 @@ void serialize(A& a, VehicleTopic& t) {
 template <class A>
 void serialize_side(A& a, dds::DomainConfig& d, const char* domain_doc) {
   a.field("domain", d.domain_id,
-          {.range = model::between(0, 232),
+          {.range = model::between(0, dds::kMaxDomainId),
            .required = true,
-           .why = "Cyclone's default port mapping ends at 232",
+           .why = "Cyclone's default port mapping ends there",
            .doc = domain_doc});
   a.field("profile", d.profile,
           {.what = "Cyclone DDS profile",
@@ -156,7 +155,7 @@ template <class A>
 void serialize(A& a, BridgeConfig& c) {
   a.field("vehicle", c.vehicle,
           {.doc = "the daemon's vehicle name: per-vehicle topics are `<vehicle>/<device>`"});
-  a.rule("vehicle", [&](const auto&) { return vehicle_name_problem(c.vehicle); });
+  a.rule("vehicle", [&](const auto&) { return drivers::vehicle_name_problem(c.vehicle); });
   a.group("vehicle_side",
           [&](auto& s) { serialize_side(s, c.vehicle_side, "the daemon's (its dds.domain)"); },
           {.required = true, .doc = "the daemon's domain, on the vehicle's own computer"});

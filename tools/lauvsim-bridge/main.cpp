@@ -7,7 +7,6 @@
 #include <spdlog/spdlog.h>
 #include <time.h>
 
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -17,6 +16,9 @@
 
 #include "bridge.hpp"
 #include "bridge_config.hpp"
+#include "lauv/cli/command_line.hpp"
+#include "lauv/dds/dds_error.hpp"
+#include "lauv/model/yaml_reader.hpp"
 
 namespace {
 
@@ -153,34 +155,50 @@ int run(const Options& o) {
     f << j.dump(2) << "\n";
     if (!f) {
       spdlog::error("bridge: cannot write the summary '{}'", o.json_summary);
-      return 1;
+      return lauv::cli::kExitCantCreate;
     }
   }
-  return 0;
+  return lauv::cli::kExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"lauvsim-bridge: forwards vehicle topics to a shore DDS domain, rate-limited"};
+  namespace cli = lauv::cli;
+  CLI::App app{"lauvsim-bridge: forwards vehicle topics to a shore DDS domain, rate-limited",
+               "lauvsim-bridge"};
+  cli::use_conventions(app,
+                       "0 stopped, 64 usage, 66 no such input file, 69 DDS unavailable, 73 cannot "
+                       "create an output file, 78 invalid configuration");
+  // Most values replace the file's: their defaults are the file's.
+  app.option_defaults()->always_capture_default(false);
   Options o;
   app.add_option("--config", o.config, "bridge configuration (config/bridge/shore-link.yaml)")
-      ->required();
-  app.add_option("--vehicle", o.vehicle, "vehicle name (replaces the file's)");
-  app.add_option("--vehicle-domain", o.vehicle_domain, "the daemon's DDS domain id");
-  app.add_option("--shore-domain", o.shore_domain, "the shore's DDS domain id");
+      ->required()
+      ->check(cli::input_file("--config"));
+  app.add_option("--vehicle", o.vehicle, "vehicle name (replaces the file's)")
+      ->check(cli::vehicle_name());
+  app.add_option("--vehicle-domain", o.vehicle_domain, "the daemon's DDS domain id")
+      ->check(cli::domain_id());
+  app.add_option("--shore-domain", o.shore_domain, "the shore's DDS domain id")
+      ->check(cli::domain_id());
   app.add_option("--vehicle-profile", o.vehicle_profile,
-                 "Cyclone XML for the vehicle side (\"\": built-in loopback)");
+                 "Cyclone XML for the vehicle side (\"\": built-in loopback)")
+      ->check(cli::input_file("--vehicle-profile", cli::EmptyValue::kMeansBuiltIn));
   app.add_option("--shore-profile", o.shore_profile,
-                 "Cyclone XML for the shore side (\"\": built-in loopback)");
+                 "Cyclone XML for the shore side (\"\": built-in loopback)")
+      ->check(cli::input_file("--shore-profile", cli::EmptyValue::kMeansBuiltIn));
   app.add_option("--budget", o.budget,
                  "link budget, bytes/s of serialized payload (0: none; default: the file's, "
                  "else 1000)");
   app.add_option("--report-period", o.report_period, "seconds between the bytes/s log lines");
-  app.add_option("--json-summary", o.json_summary, "write the per-topic figures here on exit");
+  app.add_option("--json-summary", o.json_summary, "write the per-topic figures here on exit")
+      ->check(cli::output_file("--json-summary"));
   app.add_option("--duration", o.duration_s, "stop after this many seconds (0: run until a signal)")
-      ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
   // The log goes to stderr (the journal under systemd); stdout stays free.
   spdlog::set_default_logger(spdlog::stderr_color_mt("lauvsim-bridge"));
 
@@ -191,8 +209,14 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   try {
     return run(o);
+  } catch (const lauv::model::ConfigFileError& e) {
+    spdlog::error("lauvsim-bridge: {}", e.what());
+    return e.from_command_line() ? cli::kExitUsage : cli::kExitConfig;
+  } catch (const lauv::dds::DdsError& e) {
+    spdlog::error("lauvsim-bridge: {}", e.what());
+    return cli::kExitUnavailable;
   } catch (const std::exception& e) {
     spdlog::error("lauvsim-bridge: {}", e.what());
-    return 2;
+    return cli::kExitFailed;
   }
 }

@@ -19,5 +19,5 @@ find_package(Curses REQUIRED)
 add_executable(lauvsim-console main.cpp terminal_screen.cpp)
 target_include_directories(lauvsim-console PRIVATE ${CURSES_INCLUDE_DIRS})
 target_link_libraries(lauvsim-console PRIVATE lauv::console spdlog::spdlog ${CURSES_LIBRARIES}
-  CLI11::CLI11 lauv::build_flags)
+  lauv::cli lauv::build_flags)
 install(TARGETS lauvsim-console RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,7 +8,6 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -21,6 +20,8 @@
 #include <vector>
 
 #include "abort_sender.hpp"
+#include "lauv/cli/command_line.hpp"
+#include "lauv/dds/dds_error.hpp"
 #include "shore_subscriber.hpp"
 #include "terminal_screen.hpp"
 #include "view_text.hpp"
@@ -191,18 +192,20 @@ int run_screen(const Options& o, ShoreSubscriber& sub, ViewSet& views,
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = lauv::cli;
   CLI::App app{
-      "lauvsim-console: the shore operator's view of the simulated vehicles, and their abort"};
+      "lauvsim-console: the shore operator's view of the simulated vehicles, and their abort",
+      "lauvsim-console"};
+  cli::use_conventions(app,
+                       "0 quit or abort confirmed, 1 abort not confirmed, 64 usage (also: no "
+                       "terminal without --lines), 66 no such input file, 69 DDS unavailable");
   Options o;
-  app.add_option("--domain", o.domain, "DDS domain id (74: the bridge's shore side)");
+  app.add_option("--domain", o.domain, "DDS domain id (74: the bridge's shore side)")
+      ->check(cli::domain_id());
   app.add_option("--profile", o.profile,
-                 "Cyclone XML profile (config/cyclonedds/shore-link.xml); default: loopback");
-  const CLI::Validator vehicle_name(
-      [](std::string& v) {
-        return valid_vehicle_name(v) ? std::string()
-                                     : "'" + v + "' is not a vehicle name (letters, digits, _)";
-      },
-      "VEHICLE");
+                 "Cyclone XML profile (config/cyclonedds/shore-link.xml); \"\": loopback")
+      ->check(cli::input_file("--profile", cli::EmptyValue::kMeansBuiltIn));
+  const CLI::Validator vehicle_name = cli::vehicle_name();
   app.add_option("--vehicle", o.vehicles, "follow this vehicle before it is discovered (repeat)")
       ->check(vehicle_name);
   auto* lines =
@@ -229,12 +232,8 @@ int main(int argc, char** argv) {
       ->check(finite_within(1, 100));
   app.add_option("--stale-min", o.stale.min_s, "but never sooner than this, s")
       ->check(finite_within(0.01, 3600));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help prints and exits 0; any bad use is one message and exit 2.
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> code = cli::parse(app, argc, argv))
+    return *code;
 
   // The screen owns the terminal: its log goes into the screen's last lines;
   // otherwise to stderr (stdout carries the lines).
@@ -248,7 +247,7 @@ int main(int argc, char** argv) {
 
   if (screen && (isatty(STDIN_FILENO) == 0 || isatty(STDOUT_FILENO) == 0)) {
     std::fprintf(stderr, "lauvsim-console: not a terminal; use --lines for scripts\n");
-    return 2;
+    return cli::kExitUsage;
   }
   // Before ncurses starts: it keeps handlers that are already installed.
   struct sigaction sa {};
@@ -276,8 +275,11 @@ int main(int argc, char** argv) {
     for (const std::string& line : ring->last_formatted())
       std::fprintf(stderr, "%s", line.c_str());
     return rc;
+  } catch (const lauv::dds::DdsError& e) {
+    std::fprintf(stderr, "lauvsim-console: %s\n", e.what());
+    return cli::kExitUnavailable;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-console: %s\n", e.what());
-    return 2;
+    return cli::kExitFailed;
   }
 }

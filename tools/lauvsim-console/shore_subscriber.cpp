@@ -72,7 +72,7 @@ ShoreSubscriber::~ShoreSubscriber() = default;
 bool ShoreSubscriber::watch(const std::string& vehicle, ViewSet& views) {
   if (readers_.count(vehicle) != 0)
     return true;
-  if (!valid_vehicle_name(vehicle))
+  if (!drivers::vehicle_name_problem(vehicle).empty())
     return false;
   if (readers_.size() >= kMaxVehicles) {
     if (refused_.insert(vehicle).second)

@@ -111,15 +111,6 @@ const VehicleView* ViewSet::find(const std::string& name) const {
   return it == vehicles_.end() ? nullptr : &it->second;
 }
 
-bool valid_vehicle_name(std::string_view name) noexcept {
-  if (name.empty() || name.size() > 31)
-    return false;
-  for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
-      return false;
-  return true;
-}
-
 void ViewSet::apply_telemetry(const lauv_msg_DaemonTelemetry& m, Clock::time_point now) {
   const std::string_view named(m.header.vehicle,
                                strnlen(m.header.vehicle, sizeof m.header.vehicle));

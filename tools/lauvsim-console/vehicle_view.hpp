@@ -109,10 +109,6 @@ struct VehicleView {
   }
 };
 
-/// True if `name` can be a vehicle's topic prefix: letters, digits and _,
-/// at most 31 (the header's bounded string; Cyclone refuses '-').
-bool valid_vehicle_name(std::string_view name) noexcept;
-
 /// All vehicles seen, by name, in name order (the list's order).
 class ViewSet {
  public:

@@ -9,5 +9,5 @@ add_executable(lauvsim
   record_info_command.cpp
 )
 target_link_libraries(lauvsim PRIVATE
-  lauv::model lauv::recording CLI11::CLI11 nlohmann_json::nlohmann_json lauv::build_flags)
+  lauv::model lauv::recording lauv::cli nlohmann_json::nlohmann_json lauv::build_flags)
 install(TARGETS lauvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,7 @@
 // Argument parsing shared by the subcommands: number lists and ranges, a
 // finite-number check, and the vehicle (file plus command-line overrides).
 // Every problem is reported as a CLI::ValidationError naming the option, which
-// main() turns into exit code 2.
+// main() turns into exit code 64 (usage).
 #pragma once
 
 #include <CLI/CLI.hpp>

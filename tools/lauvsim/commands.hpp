@@ -5,13 +5,15 @@
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 
+#include "lauv/cli/exit_code.hpp"
+
 namespace lauv::tools {
 
-// Exit codes (sysexits.h where one fits).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailed = 1;   // the analysis ran but cannot answer (e.g. no equilibrium)
-inline constexpr int kExitUsage = 2;    // bad command line
-inline constexpr int kExitConfig = 78;  // EX_CONFIG: invalid vehicle file
+// Exit codes: those of every program (lauv/cli/exit_code.hpp, docs/cli.md);
+// kExitFailed when the analysis ran but cannot answer (e.g. no equilibrium).
+using cli::kExitConfig;
+using cli::kExitFailed;
+using cli::kExitOk;
 
 /// Thrown by a command whose analysis cannot give the answer asked for, after
 /// it has printed what it found. main() prints the message and exits kExitFailed.

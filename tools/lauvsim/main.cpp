@@ -1,27 +1,27 @@
 // lauvsim: command-line analysis of the LAUV model (shared/spec/lauv-model.md).
-// Exit codes: 0 ok, 1 the analysis cannot answer, 2 usage error, 78 invalid vehicle file.
-#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
 #include "commands.hpp"
+#include "lauv/cli/command_line.hpp"
 #include "lauv/model/vehicle_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace lauv::tools;
-  CLI::App app{"lauvsim: analysis tools for the LAUV vehicle model (shared/spec/lauv-model.md)"};
+  CLI::App app{"lauvsim: analysis tools for the LAUV vehicle model (shared/spec/lauv-model.md)",
+               "lauvsim"};
+  lauv::cli::use_conventions(app,
+                             "0 ok, 1 the analysis cannot answer, 64 usage, 66 no such input "
+                             "file, 78 invalid vehicle file");
   app.require_subcommand(1, 1);
-  app.footer(
-      "Exit codes: 0 ok, 1 the analysis cannot answer, 2 usage error, 78 invalid vehicle file.");
   add_trim_command(app);
   add_stability_command(app);
   add_simulate_command(app);
   add_record_info_command(app);
+  // The subcommands run from parse(): their errors leave it as exceptions.
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help, or the error and a hint
-    return code == 0 ? kExitOk : kExitUsage;
+    if (const std::optional<int> code = lauv::cli::parse(app, argc, argv))
+      return *code;
   } catch (const lauv::model::VehicleFileError& e) {
     std::cerr << "lauvsim: invalid vehicle file: " << e.what() << "\n";
     return kExitConfig;

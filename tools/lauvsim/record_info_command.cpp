@@ -12,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "lauv/cli/command_line.hpp"
 #include "lauv/recording/mcap_reader.hpp"
 
 namespace lauv::tools {
@@ -106,7 +107,9 @@ void add_record_info_command(CLI::App& app) {
       "record-info",
       "Channels, types and message counts of an MCAP recording (lauvsimd --record), and "
       "whether it was closed properly or truncated");
-  sub->add_option("file", args->file, "The recording (FILE.mcap)")->required();
+  sub->add_option("file", args->file, "The recording (FILE.mcap)")
+      ->required()
+      ->check(lauv::cli::input_file("FILE"));
   sub->add_flag("--json", args->json, "Print the result as JSON");
   sub->callback([args] { run_record_info(*args); });
 }

@@ -9,6 +9,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "lauv/cli/command_line.hpp"
 #include "lauv/model/analysis/pitch_loop.hpp"
 #include "report_format.hpp"
 
@@ -313,7 +314,7 @@ void add_stability_command(CLI::App& app) {
       "array, Routh-Hurwitz verdict and poles; or a P/PI gain search");
   sub->add_option("--vehicle", args->vehicle, "vehicle file (YAML), e.g. config/vehicles/lauv.yaml")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(lauv::cli::input_file("--vehicle"));
   sub->add_option("--thrust", args->thrust, "propeller thrust X_prop, N")
       ->required()
       ->check(finite_number());

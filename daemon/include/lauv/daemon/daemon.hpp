@@ -21,15 +21,22 @@
 #include <optional>
 #include <string>
 
+#include "lauv/cli/exit_code.hpp"
 #include "lauv/daemon/daemon_config.hpp"
 
 namespace lauv::daemon {
 
-/// sysexits.h codes the daemon uses.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;  // could not start (e.g. real-time required and refused)
-inline constexpr int kExitUsage = 64;   // EX_USAGE: bad command line
-inline constexpr int kExitConfig = 78;  // EX_CONFIG: bad configuration, vehicle or scenario file
+// The daemon's exit codes are those of every program (lauv/cli/exit_code.hpp,
+// docs/cli.md): 0 finished, 1 the run failed, 64 usage, 66 a file named on the
+// command line missing, 69 DDS or real time unavailable, 73 an output file
+// cannot be created, 78 an invalid configuration, vehicle or scenario file.
+using cli::kExitCantCreate;
+using cli::kExitConfig;
+using cli::kExitFailed;
+using cli::kExitNoInput;
+using cli::kExitOk;
+using cli::kExitUnavailable;
+using cli::kExitUsage;
 
 /// Command-line overrides of the configuration file.
 struct DaemonOptions {

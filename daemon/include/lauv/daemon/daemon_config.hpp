@@ -24,6 +24,7 @@
 #include "lauv/drivers/actuator_drivers.hpp"
 #include "lauv/drivers/device_profile.hpp"
 #include "lauv/drivers/geodetic.hpp"
+#include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/model/config_field.hpp"
 #include "lauv/model/vehicle_file.hpp"
 #include "lauv/model/vehicle_params.hpp"
@@ -164,8 +165,6 @@ DaemonConfig parse_daemon_config(const std::string& yaml, const std::string& sou
 // ---------------------------------------------------------------------------
 // The declaration.
 
-/// "" if `name` can name a vehicle's DDS topics, else why not.
-std::string vehicle_name_problem(const std::string& name);
 /// "" if vehicles[i] has a name no earlier vehicle has.
 std::string duplicate_vehicle_problem(const std::vector<VehicleConfig>& v, std::size_t i);
 /// "" if the controller names are 1..31 characters and distinct.
@@ -190,7 +189,7 @@ template <class A>
 void serialize(A& a, VehicleConfig& v) {
   a.field("name", v.name,
           {.required = true, .doc = "letters, digits and _: it names the vehicle's DDS topics"});
-  a.rule("name", [&](const auto&) { return vehicle_name_problem(v.name); });
+  a.rule("name", [&](const auto&) { return drivers::vehicle_name_problem(v.name); });
   a.file("vehicle_file", v.vehicle_file, v.params, model::kVehicleFile,
          {.required = true, .what = "vehicle file", .doc = "the vehicle's parameters"});
   a.file("devices", v.devices_file, v.devices, drivers::kDeviceFile,
@@ -290,7 +289,9 @@ template <class A>
 void serialize(A& a, DdsConfig& d) {
   a.field("enabled", d.enabled, {.doc = "false: no DDS at all (scenario-only runs)"});
   a.field("domain", d.domain,
-          {.range = model::between(0, 232), .doc = "the controller must use the same"});
+          {.range = model::between(0, dds::kMaxDomainId),
+           .why = "Cyclone's default port mapping ends there",
+           .doc = "the controller must use the same"});
   a.field("profile", d.profile,
           {.must_exist = true,
            .what = "Cyclone DDS profile",

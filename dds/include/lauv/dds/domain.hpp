@@ -18,6 +18,13 @@ namespace lauv::dds {
 /// every other DDS application on a machine shares by default.
 inline constexpr std::uint32_t kDefaultDomain = 73;
 
+/// The largest domain id Cyclone's default port mapping can give ports for:
+/// 7400 + 250 × id + 11 + 2 × participant index must stay below 65536.
+inline constexpr std::uint32_t kMaxDomainId = 232;
+
+/// "" if `id` is a domain id Cyclone can use, else why not ("is out of range ...").
+std::string domain_id_problem(std::uint64_t id);
+
 struct DomainConfig {
   std::uint32_t domain_id = kDefaultDomain;
   /// Cyclone XML profile file; empty: the built-in loopback profile below.
@@ -36,8 +43,9 @@ std::string cyclone_config_xml(const DomainConfig& config);
 /// it. Move-only; deleting it deletes every entity created under it.
 class Participant {
  public:
-  /// Throws DdsError (e.g. the domain already exists with another
-  /// configuration in this process, or the interface does not exist).
+  /// Throws DdsError (e.g. the domain id is out of range, the domain already
+  /// exists with another configuration in this process, or the interface
+  /// does not exist).
   explicit Participant(const DomainConfig& config);
   ~Participant();
   Participant(Participant&& o) noexcept;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "lauv/dds/topics.hpp"
@@ -21,6 +22,12 @@ namespace lauv::drivers {
 std::span<const dds::TopicSpec> topic_catalogue();
 /// The entry called `name` ("imu", "lauvsim/clock"); nullptr if none.
 const dds::TopicSpec* find_topic(std::string_view name);
+
+/// "" if `name` can name a vehicle, else why not. A vehicle's name prefixes
+/// its topics ("lauv_1/imu"), where Cyclone takes letters, digits and '_' and
+/// no leading digit, and fills Header.vehicle (string<31>); the one rule of
+/// every file and program is 1..31 letters, digits and '_', starting with a letter.
+std::string vehicle_name_problem(std::string_view name);
 
 namespace topic {  // the simulator's own topics; a device's is its catalogue name
 inline constexpr const char* kThrusterCommand = "thruster/command";

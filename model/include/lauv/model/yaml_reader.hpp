@@ -31,6 +31,10 @@ class ConfigFileError : public std::runtime_error {
   int line() const { return line_; }               // 1-based; 0 when not known
   const std::string& key() const { return key_; }  // dotted path, e.g. "loop.priority"
   const std::string& problem() const { return problem_; }
+  /// The value came from a command-line option (key() names it), not a file:
+  /// a usage error, not a configuration error.
+  bool from_command_line() const { return file_ == kCommandLine; }
+  static constexpr const char* kCommandLine = "command line";
 
  private:
   std::string file_;
