@@ -2,13 +2,14 @@
 #include "lauv/cli/command_line.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "test_dir.hpp"
 
 namespace lauv::cli {
 namespace {
@@ -100,13 +101,7 @@ TEST(VehicleName, TheOneRuleOfTheTopicCatalogue) {
 
 class Files : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "lauv_cli_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test_support::TestDir dir_;
 };
 
 TEST_F(Files, AMissingInputFileExits66NamingOptionAndFile) {
@@ -118,15 +113,14 @@ TEST_F(Files, AMissingInputFileExits66NamingOptionAndFile) {
   EXPECT_EQ(p.code, kExitNoInput);
   EXPECT_NE(p.err.find("--config: " + missing + ": no such file"), std::string::npos) << p.err;
   // A folder is not a file either.
-  const Parsed d = parse_with({"--config", dir_.string()}, [&](CLI::App& app) {
+  const Parsed d = parse_with({"--config", dir_.path().string()}, [&](CLI::App& app) {
     app.add_option("--config", path)->check(input_file("--config"));
   });
   EXPECT_EQ(d.code, kExitNoInput);
 }
 
 TEST_F(Files, AnExistingInputFileAndAnEmptyBuiltInChoicePass) {
-  const std::string there = (dir_ / "there.yaml").string();
-  std::ofstream(there) << "a: 1\n";
+  const std::string there = dir_.write("there.yaml", "a: 1\n").string();
   std::string path;
   EXPECT_EQ(parse_with({"--config", there},
                        [&](CLI::App& app) {
@@ -158,8 +152,7 @@ TEST_F(Files, AnOutputFileThatCannotBeCreatedExits73AndOneThatCanIsKept) {
   EXPECT_EQ(p.code, kExitCantCreate);
   EXPECT_NE(p.err.find("--json: " + nowhere + ": cannot be created"), std::string::npos) << p.err;
   // An existing file keeps its content until the program writes it.
-  const std::string kept = (dir_ / "kept.json").string();
-  std::ofstream(kept) << "{}\n";
+  const std::string kept = dir_.write("kept.json", "{}\n").string();
   EXPECT_EQ(parse_with({"--json", kept},
                        [&](CLI::App& app) {
                          app.add_option("--json", path)->check(output_file("--json"));
