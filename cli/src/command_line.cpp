@@ -59,19 +59,19 @@ std::string program_name(const CLI::App& app) {
 }
 
 // A required option has no default to show ("--thrust FLOAT=0 REQUIRED"
-// would say there is one).
-void hide_defaults_of_required(CLI::App& app) {
+// would say there is one), nor has a list that starts empty ("=[]").
+void hide_defaults_that_are_none(CLI::App& app) {
   for (CLI::Option* o : app.get_options())
-    if (o->get_required())
+    if (o->get_required() || o->get_default_str() == "[]")
       o->default_str("");
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    hide_defaults_of_required(*sub);
+    hide_defaults_that_are_none(*sub);
 }
 
 }  // namespace
 
 std::optional<int> parse(CLI::App& app, int argc, const char* const* argv) {
-  hide_defaults_of_required(app);
+  hide_defaults_that_are_none(app);
   try {
     app.parse(argc, argv);
     return std::nullopt;

@@ -86,10 +86,10 @@ def markdown_table(text, first_header):
 
 
 def help_blocks(text):
-    """{program: the lines its `$ program --help` block shows}."""
+    """{(program, subcommand or None): what its `$ program [subcommand] --help` block shows}."""
     blocks = {}
-    for m in re.finditer(r"```console\n\$ (\S+) --help\n(.*?)```", text, re.S):
-        blocks[m.group(1)] = m.group(2)
+    for m in re.finditer(r"```console\n\$ (\S+)(?: (\w[\w-]*))? --help\n(.*?)```", text, re.S):
+        blocks[(m.group(1), m.group(2))] = m.group(3)
     return blocks
 
 
@@ -109,7 +109,7 @@ class CliConventions(unittest.TestCase):
     def test_every_program_is_on_the_page(self):
         rows = markdown_table(self.text, "program")
         self.assertEqual(sorted(r[0].strip("`") for r in rows[1:]), sorted(self.cases))
-        self.assertEqual(sorted(help_blocks(self.text)), sorted(self.cases))
+        self.assertEqual(sorted({p for p, _ in help_blocks(self.text)}), sorted(self.cases))
         self.assertEqual(sorted(BINARIES), sorted(self.cases))
 
     def test_each_code_a_cell_gives_is_in_the_exit_code_table(self):
@@ -148,11 +148,21 @@ class CliConventions(unittest.TestCase):
                             self.assertIn(quoted, said)
 
     def test_the_help_shown_is_what_each_program_prints(self):
-        for program, shown in help_blocks(self.text).items():
-            with self.subTest(program=program):
-                r = run(BINARIES[program], ["--help"])
+        # LAUV_UPDATE_DOCS=1 writes each program's --help into its block (then read the diff).
+        update = os.environ.get("LAUV_UPDATE_DOCS") == "1"
+        text = self.text
+        for (program, sub), shown in help_blocks(self.text).items():
+            with self.subTest(program=program, subcommand=sub):
+                r = run(BINARIES[program], ([sub] if sub else []) + ["--help"])
                 self.assertEqual(r.returncode, 0, r.stderr)
-                self.assertEqual(r.stdout.rstrip("\n"), shown.rstrip("\n"))
+                command = f"$ {program} {sub} --help" if sub else f"$ {program} --help"
+                if update:
+                    text = text.replace(f"{command}\n{shown}", f"{command}\n{r.stdout}")
+                else:
+                    self.assertEqual(r.stdout.rstrip("\n"), shown.rstrip("\n"))
+        if update and text != self.text:
+            with open(DOC, "w", encoding="utf-8") as f:
+                f.write(text)
 
 
 if __name__ == "__main__":
