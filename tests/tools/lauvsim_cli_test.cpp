@@ -298,6 +298,38 @@ TEST_F(LauvsimCli, HelpDocumentsUnitsAndExitsZero) {
   EXPECT_NE(stab.out.find("41"), std::string::npos);
 }
 
+// Without --vehicle every subcommand takes the LAUV's file: for the binary in
+// the build folder the source tree's, which --help names.
+TEST_F(LauvsimCli, WithoutVehicleTheLauvsFileIsUsed) {
+  const json trim = run_json({"trim", "--thrust", "8.5", "--ds", "0", "--json"});
+  EXPECT_EQ(trim.value("vehicle_file", ""), kVehicle);
+  EXPECT_EQ(trim.value("vehicle", ""), "LAUV");
+  const json stab =
+      run_json({"stability", "--thrust", "8.5", "--ds", "0", "--search", "-1:1", "--json"});
+  EXPECT_EQ(stab.value("vehicle_file", ""), kVehicle);
+  const RunResult sim = run({"simulate", "--duration", "0.05", "--thrust", "8.5"});
+  EXPECT_EQ(sim.exit_code, 0) << sim.err;
+  for (const char* sub : {"trim", "stability", "simulate"}) {
+    const RunResult help = run({sub, "--help"});
+    EXPECT_NE(help.out.find("default: the LAUV, " + kVehicle), std::string::npos) << sub << ":\n"
+                                                                                  << help.out;
+  }
+}
+
+// One loop needs all three gains; --help and the error say so.
+TEST_F(LauvsimCli, StabilityGainsAreRequiredForOneLoop) {
+  const RunResult help = run({"stability", "--help"});
+  for (const char* gain : {"k_p", "k_i", "k_d"}) {
+    const std::size_t at = help.out.find(gain);
+    ASSERT_NE(at, std::string::npos) << help.out;
+    const std::string line = help.out.substr(at, help.out.find('\n', at) - at);
+    EXPECT_NE(line.find("REQUIRED for one loop (without --search)"), std::string::npos) << line;
+  }
+  const RunResult r = run({"stability", "--thrust", "8.5", "--ds", "0", "--kp", "-1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--ki: required for one loop"), std::string::npos) << r.err;
+}
+
 // `simulate` and `trim` reach the same point by two routes: time integration
 // of the world, and Newton on the force balance. The vertical-plane analysis
 // ignores the propeller's roll moment, so the vehicle file gets K_prop = 0.

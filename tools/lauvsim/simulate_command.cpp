@@ -15,7 +15,6 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "lauv/cli/command_line.hpp"
 #include "lauv/model/vehicle_file.hpp"
 #include "lauv/model/world.hpp"
 
@@ -229,9 +228,7 @@ void add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* sub = app.add_subcommand(
       "simulate", "Open-loop simulation of one vehicle (no daemon, no DDS): t, eta, nu, actuators");
-  sub->add_option("--vehicle", args->vehicle, "Vehicle file (YAML)")
-      ->required()
-      ->check(lauv::cli::input_file("--vehicle"));
+  add_vehicle_option(*sub, args->vehicle);
   sub->add_option("--duration", args->duration, "Simulated time, s")
       ->required()
       ->check(finite_number());

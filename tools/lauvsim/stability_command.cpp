@@ -9,7 +9,6 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "lauv/cli/command_line.hpp"
 #include "lauv/model/analysis/pitch_loop.hpp"
 #include "report_format.hpp"
 
@@ -291,7 +290,9 @@ void run_stability(const StabilityArgs& args) {
   } else {
     for (const CLI::Option* o : {args.kp_option, args.ki_option, args.kd_option}) {
       if (o->count() == 0) {
-        throw CLI::ValidationError(o->get_name(), "required (or use --search KMIN:KMAX)");
+        throw CLI::ValidationError(o->get_name(),
+                                   "required for one loop: give --kp, --ki and --kd (0 for a term "
+                                   "left out), or --search KMIN:KMAX");
       }
     }
   }
@@ -307,14 +308,13 @@ void run_stability(const StabilityArgs& args) {
 }  // namespace
 
 void add_stability_command(CLI::App& app) {
+  const std::string required_for_one_loop = "; REQUIRED for one loop (without --search)";
   auto args = std::make_shared<StabilityArgs>();
   CLI::App* sub = app.add_subcommand(
       "stability",
       "Closed pitch loop (paper eq. 7) about an equilibrium: characteristic polynomial, Routh "
       "array, Routh-Hurwitz verdict and poles; or a P/PI gain search");
-  sub->add_option("--vehicle", args->vehicle, "vehicle file (YAML), e.g. config/vehicles/lauv.yaml")
-      ->required()
-      ->check(lauv::cli::input_file("--vehicle"));
+  add_vehicle_option(*sub, args->vehicle);
   sub->add_option("--thrust", args->thrust, "propeller thrust X_prop, N")
       ->required()
       ->check(finite_number());
@@ -322,11 +322,14 @@ void add_stability_command(CLI::App& app) {
       ->required()
       ->check(finite_number());
   args->kp_option =
-      sub->add_option("--kp", args->kp, "proportional gain k_p, rad/rad")->check(finite_number());
-  args->ki_option =
-      sub->add_option("--ki", args->ki, "integral gain k_i, rad/(rad s); 0 drops the integrator")
+      sub->add_option("--kp", args->kp, "proportional gain k_p, rad/rad" + required_for_one_loop)
           ->check(finite_number());
-  args->kd_option = sub->add_option("--kd", args->kd, "derivative gain k_d on q, rad/(rad/s)")
+  args->ki_option = sub->add_option("--ki", args->ki,
+                                    "integral gain k_i, rad/(rad s); 0 drops the integrator" +
+                                        required_for_one_loop)
+                        ->check(finite_number());
+  args->kd_option = sub->add_option("--kd", args->kd,
+                                    "derivative gain k_d on q, rad/(rad/s)" + required_for_one_loop)
                         ->check(finite_number());
   sub->add_flag("--no-linear-damping", args->no_linear_damping,
                 "set every linear damping coefficient (X_u ... N_v) to 0 before trimming");

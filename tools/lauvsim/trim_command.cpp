@@ -9,7 +9,6 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "lauv/cli/command_line.hpp"
 #include "lauv/model/analysis/vertical_linearisation.hpp"
 #include "report_format.hpp"
 
@@ -81,9 +80,7 @@ void add_trim_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "trim",
       "Vertical-plane equilibria (spec section 4) and the poles of the model linearised there");
-  sub->add_option("--vehicle", args->vehicle, "vehicle file (YAML), e.g. config/vehicles/lauv.yaml")
-      ->required()
-      ->check(lauv::cli::input_file("--vehicle"));
+  add_vehicle_option(*sub, args->vehicle);
   sub->add_option("--thrust", args->thrust, "propeller thrust X_prop, N (8.5 holds about 1.43 m/s)")
       ->required()
       ->check(finite_number());
