@@ -1,6 +1,6 @@
 // lauvsim-console between real processes, in its script form (--lines and
 // --abort): lauvsimd on a vehicle domain, lauvsim-bridge to a shore domain,
-// the console on the shore domain. Domains 180..183.
+// the console on the shore domain. Domains 180..183, 186.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -204,6 +204,18 @@ TEST_F(ConsoleLines, RefusesBadUseWithExitCode64) {
     EXPECT_NE((p->err() + p->out()).find(c.message), std::string::npos)
         << "stderr: " << p->err() << "\nstdout: " << p->out();
   }
+}
+
+// An abort nobody confirms says how long it waited as the operator gave it,
+// not rounded to whole seconds. Domain 186: no vehicle there.
+TEST_F(ConsoleLines, UnconfirmedAbortShowsTheTimeoutAsGiven) {
+  auto a = start_console({"--abort", "lauv_1", "--abort-timeout", "0.5", "--domain", "186"},
+                         "abort-timeout");
+  const auto s = a->wait();
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->exited && s->code == 1) << s->describe();
+  EXPECT_NE(a->out().find("NOT confirmed after 0.5 s"), std::string::npos)
+      << "stdout: " << a->out() << "\nstderr: " << a->err();
 }
 
 }  // namespace

@@ -135,7 +135,7 @@ int run_abort(const Options& o, ShoreSubscriber& sub, ViewSet& views) {
       return 1;
     }
     if (now - start >= seconds(o.abort_timeout_s)) {
-      std::printf("abort %s: NOT confirmed after %.0f s (%u reader(s) matched)\n",
+      std::printf("abort %s: NOT confirmed after %g s (%u reader(s) matched)\n",
                   o.abort_vehicle.c_str(), o.abort_timeout_s, s.matched);
       return 1;
     }
