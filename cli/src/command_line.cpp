@@ -109,7 +109,7 @@ CLI::Validator domain_id() {
         const std::string problem = dds::domain_id_problem(id);
         return problem.empty() ? "" : "domain id " + text + " " + problem;
       },
-      "", "domain id");
+      "0.." + std::to_string(dds::kMaxDomainId), "domain id");
 }
 
 CLI::Validator vehicle_name() {

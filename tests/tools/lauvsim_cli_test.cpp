@@ -299,7 +299,7 @@ TEST_F(LauvsimCli, HelpDocumentsUnitsAndExitsZero) {
 }
 
 // Without --vehicle every subcommand takes the LAUV's file: for the binary in
-// the build folder the source tree's, which --help names.
+// the build folder the source tree's, which --help says.
 TEST_F(LauvsimCli, WithoutVehicleTheLauvsFileIsUsed) {
   const json trim = run_json({"trim", "--thrust", "8.5", "--ds", "0", "--json"});
   EXPECT_EQ(trim.value("vehicle_file", ""), kVehicle);
@@ -311,8 +311,10 @@ TEST_F(LauvsimCli, WithoutVehicleTheLauvsFileIsUsed) {
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
   for (const char* sub : {"trim", "stability", "simulate"}) {
     const RunResult help = run({sub, "--help"});
-    EXPECT_NE(help.out.find("default: the LAUV, " + kVehicle), std::string::npos) << sub << ":\n"
-                                                                                  << help.out;
+    EXPECT_NE(help.out.find("default: the LAUV's, config/vehicles/lauv.yaml of the source tree"),
+              std::string::npos)
+        << sub << ":\n"
+        << help.out;
   }
 }
 
@@ -326,7 +328,7 @@ TEST_F(LauvsimCli, StabilityGainsAreRequiredForOneLoop) {
     EXPECT_NE(line.find("REQUIRED for one loop (without --search)"), std::string::npos) << line;
   }
   const RunResult r = run({"stability", "--thrust", "8.5", "--ds", "0", "--kp", "-1"});
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.exit_code, 64);
   EXPECT_NE(r.err.find("--ki: required for one loop"), std::string::npos) << r.err;
 }
 
