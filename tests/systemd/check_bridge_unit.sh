@@ -36,6 +36,9 @@ for k in Requires BindsTo PartOf; do
 done
 [[ $(unit_value RestrictRealtime "$unit") == yes ]] || bad "RestrictRealtime= is not yes: it needs no real time"
 [[ $(unit_value User "$unit") == "$(unit_value User "$daemon_unit")" ]] || bad "User= differs from lauvsimd's"
+# The shore side talks over the radio link: the daemon's IPAddressDeny=any
+# would cut it off.
+[[ -z $(unit_value IPAddressDeny "$unit") ]] || bad "IPAddressDeny= is set: the bridge must reach the shore"
 
 echo "== system calls in service"
 allowed_syscalls "$unit" "$tmp/allowed"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The unit as shipped passes `systemd-analyze verify` without a single
 # complaint about it, scores <= 2.0 in `systemd-analyze security --offline`,
-# and agrees with the daemon's default configuration.
+# and agrees with the daemon's default configuration (real time, and DDS on
+# loopback only, which its IP filter allows and nothing else).
 #   check_unit.sh UNIT LAUVSIMD_BINARY CONFIG_YAML
 # verify needs ExecStart= to exist, so it checks a copy whose ExecStart= names
 # the built binary; User= is not resolved by verify (systemd 252), the user is
@@ -45,6 +46,24 @@ families=$(unit_value RestrictAddressFamilies "$unit")
 for f in AF_UNIX AF_INET AF_INET6 AF_NETLINK; do
   [[ " $families " == *" $f "* ]] || bad "RestrictAddressFamilies= lacks $f (DDS, sd_notify, journal)"
 done
-[[ -z $(unit_value IPAddressDeny "$unit") ]] || bad "IPAddressDeny= is set: DDS needs the network"
+# The daemon stays on the vehicle's computer: DDS over loopback only. Cyclone
+# listens on 0.0.0.0 whatever its profile says, so the unit closes every
+# other address; that holds only while the configuration's DDS is loopback.
+[[ $(unit_value IPAddressDeny "$unit") == any ]] || bad "not IPAddressDeny=any: Cyclone's ports would be open on every interface"
+[[ $(unit_value IPAddressAllow "$unit") == localhost ]] || bad "IPAddressAllow= is not 'localhost'"
+profile=$(sed -n 's/^ *profile: *\([^ #]*\).*/\1/p' "$config" | head -n1)
+if [[ -z $profile ]]; then
+  echo "config/lauvsimd.yaml: the built-in DDS profile (interface lo, peer 127.0.0.1)"
+else
+  xml=$(dirname "$config")/$profile
+  if [[ ! -f $xml ]]; then
+    bad "dds.profile $profile: no such file"
+  else
+    grep -q '<NetworkInterface name="lo"/>' "$xml" || bad "$profile is not on the loopback interface: IPAddressDeny=any would cut it off"
+    if grep -o '<Peer address="[^"]*"' "$xml" | grep -qv '"127\.0\.0\.1"'; then
+      bad "$profile has a peer other than 127.0.0.1: IPAddressDeny=any would cut it off"
+    fi
+  fi
+fi
 
 exit $fail
