@@ -8,10 +8,19 @@
 namespace lauv::daemon {
 namespace {
 
+// Deleting a reliable writer waits for its readers' acknowledgements. A
+// controller that is alive acknowledges within milliseconds on loopback; a
+// killed one stays matched until its lease ends and never does, and with
+// Cyclone's default of 1 s per writer the daemon exited 7 s after its last
+// line when a lock-step controller was killed (each of its reliable sensor
+// streams in turn).
+constexpr std::chrono::milliseconds kWriterLinger{100};
+
 dds::DomainConfig domain_of(const DaemonConfig& c) {
   dds::DomainConfig d;
   d.domain_id = c.dds.domain;
   d.profile = c.dds.profile;
+  d.writer_linger = kWriterLinger;
   return d;
 }
 

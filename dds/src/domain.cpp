@@ -8,13 +8,25 @@
 
 namespace lauv::dds {
 
+namespace {
+
+std::string linger_fragment(const DomainConfig& c) {
+  if (!c.writer_linger)
+    return {};
+  return ",<CycloneDDS><Domain id=\"any\"><Internal><WriterLingerDuration>" +
+         std::to_string(c.writer_linger->count()) +
+         "ms</WriterLingerDuration></Internal></Domain></CycloneDDS>";
+}
+
+}  // namespace
+
 std::string cyclone_config_xml(const DomainConfig& c) {
   if (!c.profile.empty()) {
     std::ifstream f(c.profile);
     if (!f)
       throw std::runtime_error("cannot read the Cyclone DDS profile '" + c.profile.string() + "'");
     std::ostringstream s;
-    s << f.rdbuf();
+    s << f.rdbuf() << linger_fragment(c);
     return s.str();
   }
   std::ostringstream x;
@@ -26,7 +38,8 @@ std::string cyclone_config_xml(const DomainConfig& c) {
     << c.max_participants << "</MaxAutoParticipantIndex><Peers>";
   for (const std::string& p : c.peers)
     x << "<Peer address=\"" << p << "\"/>";
-  x << "</Peers></Discovery><Tracing><Verbosity>none</Verbosity></Tracing></Domain></CycloneDDS>";
+  x << "</Peers></Discovery><Tracing><Verbosity>none</Verbosity></Tracing></Domain></CycloneDDS>"
+    << linger_fragment(c);
   return x.str();
 }
 

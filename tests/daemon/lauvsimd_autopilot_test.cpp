@@ -2,10 +2,13 @@
 // DDS: in lock-step the run is the same bits every time, and the autopilot,
 // steering by the simulated sensors only, reaches and holds the mission depth.
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "config_text.hpp"
@@ -118,6 +121,48 @@ TEST(LauvsimdAutopilot, LockstepMissionGivesTheSameStateHashTwiceAndHoldsDepth) 
   }
   EXPECT_GT(checked, 1000);
   EXPECT_LT(worst, 0.3);
+}
+
+// A lock-step controller that dies (SIGKILL) or hangs (SIGSTOP) mid-run: the
+// daemon names it once the tick timeout has passed, ends the run with exit 1
+// and is gone within 2 s of its "finished" line. (Deleting its reliable
+// writers waited 1 s each for the dead controller's acknowledgements, which
+// never come: 7 s.)
+TEST(LauvsimdAutopilot, ALostControllerEndsTheRunAndTheDaemonExitsPromptly) {
+  TestDir dir;
+  constexpr int kDomain = 213;
+  std::string text = with_dds(set_key(default_config_text(), "mode:", "lockstep"), kDomain);
+  text = set_key(text, "  tick_timeout_s:", "1");
+  const auto config = dir.write("config.yaml", text).string();
+  for (const int sig : {SIGKILL, SIGSTOP}) {
+    SCOPED_TRACE(strsignal(sig));
+    LaunchOptions d;
+    d.args = {"--config", config};
+    d.name = std::string("lauvsimd-") + sigabbrev_np(sig);
+    DaemonProcess daemon(dir.path(), d);
+    LaunchOptions a;
+    a.exe = AUTOPILOT_EXE;
+    a.name = std::string("autopilot-") + sigabbrev_np(sig);
+    a.args = {"--domain", std::to_string(kDomain), "--lockstep", "--mission",
+              LAUV_SOURCE_DIR "/config/missions/dive-turn-surface.yaml"};
+    DaemonProcess controller(dir.path(), a);
+    ASSERT_TRUE(daemon.wait_for_log("controller autopilot registered", 60s)) << daemon.err();
+    std::this_thread::sleep_for(1s);  // in the run: its readers have samples to acknowledge
+    controller.signal(sig);
+
+    ASSERT_TRUE(daemon.wait_for_log("finished:", 60s)) << daemon.err();
+    const auto finished = std::chrono::steady_clock::now();
+    const auto s = daemon.wait(60s);
+    const double exit_after_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - finished).count();
+    ASSERT_TRUE(s) << "lauvsimd did not stop";
+    EXPECT_TRUE(s->exited && s->code == 1) << s->describe();
+    EXPECT_NE(daemon.err().find("not acknowledged within 1.0 s by: autopilot"), std::string::npos)
+        << daemon.err();
+    EXPECT_LT(exit_after_s, 2.0) << "lauvsimd exited " << exit_after_s
+                                 << " s after its 'finished' line";
+    std::printf("%s: lauvsimd exited %.2f s after 'finished'\n", sigabbrev_np(sig), exit_after_s);
+  }
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 
 #include <dds/dds.h>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,9 +35,18 @@ struct DomainConfig {
   std::string interface = "lo";
   std::vector<std::string> peers{"127.0.0.1"};
   int max_participants = 32;  // discovery probes participant indices 0..this on each peer
+  /// How long deleting a reliable writer waits for acknowledgements it still
+  /// lacks (Cyclone's Internal/WriterLingerDuration, 1 s if unset), on top of
+  /// the built-in profile or the file. The wait is per writer and one after
+  /// the other, and a reader whose process was killed stays matched until its
+  /// lease ends (10 s): with Cyclone's 1 s, a process with several reliable
+  /// writers then takes seconds to exit.
+  std::optional<std::chrono::milliseconds> writer_linger;
 };
 
-/// The Cyclone XML of the built-in profile (or the profile file's content).
+/// The Cyclone XML of the built-in profile (or the profile file's content),
+/// followed by a fragment with `writer_linger` if it is set (Cyclone reads a
+/// comma-separated list of XML fragments; a later one wins).
 /// Throws std::runtime_error if the profile file cannot be read.
 std::string cyclone_config_xml(const DomainConfig& config);
 
