@@ -1,6 +1,6 @@
 // lauvsim-console between real processes, in its script form (--lines and
 // --abort): lauvsimd on a vehicle domain, lauvsim-bridge to a shore domain,
-// the console on the shore domain. Domains 180..183, 186.
+// the console on the shore domain. Domains 180..184 and 186..189.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -158,6 +158,10 @@ TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
   EXPECT_TRUE(s->exited && s->code == 0) << s->describe() << "\n" << a->out() << a->err();
   EXPECT_NE(a->out().find("abort lauv_1: confirmed, thruster ABORTED"), std::string::npos)
       << a->out();
+  // The operator is told the bridge was there (its one reader of the abort),
+  // not the count of a writer that had not matched yet.
+  EXPECT_NE(a->err().find("abort of 'lauv_1': 1 reader(s) matched"), std::string::npos) << a->err();
+  EXPECT_EQ(a->err().find("NO BRIDGE"), std::string::npos) << a->err();
   EXPECT_TRUE(d->wait_for_log("ABORT received (abort from the shore (test))")) << d->err();
   ASSERT_TRUE(eventually(
       [&] {
@@ -172,6 +176,75 @@ TEST_F(ConsoleLines, AbortFromTheShoreStopsTheThruster) {
   ASSERT_FALSE(d->poll()) << d->err();
   stop_and_expect_exit_0(*b);
   stop_and_expect_exit_0(*d);
+}
+
+// No bridge on the shore domain: the console says so, once matching had its
+// time, and exits 1 at the timeout saying so again.
+TEST_F(ConsoleLines, AnAbortWithoutABridgeSaysThereIsNone) {
+  constexpr int kShore = 186;
+  auto a = start_console(
+      {"--abort", "lauv_1", "--domain", std::to_string(kShore), "--abort-timeout", "4"},
+      "console-no-bridge");
+  const auto s = a->wait();
+  ASSERT_TRUE(s) << "the abort did not finish";
+  EXPECT_TRUE(s->exited && s->code == 1) << s->describe();
+  EXPECT_NE(a->err().find("abort of 'lauv_1': NO BRIDGE: no reader of the abort matched; the "
+                          "abort waits for one"),
+            std::string::npos)
+      << a->err();
+  EXPECT_NE(a->out().find("abort lauv_1: NOT confirmed after 4 s; NO BRIDGE"), std::string::npos)
+      << a->out();
+}
+
+// A bridge killed while the abort waits for its confirmation stays matched
+// until its participant's lease ends (10 s): meanwhile the console says
+// that the vehicle has gone quiet, and then that the reader has gone.
+// Nothing here confirms: the test plays the vehicle's forwarded thruster
+// state on the shore domain itself, and stops with the bridge.
+TEST_F(ConsoleLines, AKilledBridgeIsReportedQuietThenGone) {
+  constexpr int kVehicle = 187, kShore = 188;
+  dds::Participant shore(test_domain(kShore));
+  dds::Writer<lauv_msg_ThrusterState> forwarded(shore, "lauv_1/thruster/state",
+                                                dds::StreamKind::kSensor);
+  auto b = start_bridge(dir_, shore_bridge_text(), kVehicle, kShore, {}, "bridge-killed");
+  std::jthread vehicle([&](std::stop_token stop) {
+    lauv_msg_ThrusterState t{};
+    std::strncpy(t.header.vehicle, "lauv_1", sizeof t.header.vehicle - 1);
+    t.mode = lauv_msg_ACTUATOR_ACTIVE;
+    while (!stop.stop_requested()) {
+      forwarded.write(t);
+      std::this_thread::sleep_for(200ms);
+    }
+  });
+  auto a = start_console(
+      {"--abort", "lauv_1", "--domain", std::to_string(kShore), "--abort-timeout", "15"},
+      "console-bridge-killed");
+  ASSERT_TRUE(eventually(
+      [&] { return a->err().find("abort of 'lauv_1': 1 reader(s) matched") != std::string::npos; },
+      10s))
+      << a->err() << b->err();
+  // The console hears the vehicle before the bridge goes.
+  ASSERT_TRUE(eventually([&] { return forwarded.matched() > 0; }, 10s));
+  std::this_thread::sleep_for(1s);
+  kill_and_reap(*b);
+  vehicle.request_stop();
+  vehicle.join();
+  const auto killed = std::chrono::steady_clock::now();
+
+  const auto s = a->wait(30s);
+  ASSERT_TRUE(s) << "the abort did not finish";
+  const double after_kill_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_TRUE(s->exited && s->code == 1) << s->describe();
+  EXPECT_NE(a->err().find("1 reader(s) matched, but nothing heard from the vehicle for"),
+            std::string::npos)
+      << a->err();
+  // The lease ended within the timeout (15 s, killed within the first 2 s or so).
+  ASSERT_GT(after_kill_s, 11.0);
+  EXPECT_NE(a->err().find("abort of 'lauv_1': NO BRIDGE any more"), std::string::npos) << a->err();
+  EXPECT_NE(a->out().find("abort lauv_1: NOT confirmed after 15 s; NO BRIDGE any more"),
+            std::string::npos)
+      << a->out();
 }
 
 // Bad use: a clear line and exit 64 (EX_USAGE), with nothing half started.
@@ -207,9 +280,9 @@ TEST_F(ConsoleLines, RefusesBadUseWithExitCode64) {
 }
 
 // An abort nobody confirms says how long it waited as the operator gave it,
-// not rounded to whole seconds. Domain 186: no vehicle there.
+// not rounded to whole seconds. Domain 189: no vehicle there.
 TEST_F(ConsoleLines, UnconfirmedAbortShowsTheTimeoutAsGiven) {
-  auto a = start_console({"--abort", "lauv_1", "--abort-timeout", "0.5", "--domain", "186"},
+  auto a = start_console({"--abort", "lauv_1", "--abort-timeout", "0.5", "--domain", "189"},
                          "abort-timeout");
   const auto s = a->wait();
   ASSERT_TRUE(s);

@@ -1,9 +1,11 @@
 // The console's view model and text, without DDS or a terminal: staleness by
-// each stream's own rhythm, where samples go, and what the text says.
+// each stream's own rhythm, where samples go, and what the text says,
+// an abort's status among it.
 #include <gtest/gtest.h>
 
 #include <cstring>
 
+#include "abort_status.hpp"
 #include "vehicle_view.hpp"
 #include "view_text.hpp"
 
@@ -214,6 +216,48 @@ TEST(ListRow, NamesTheModeAndTheStaleStreams) {
   const std::string row = list_row(v, t0 + 10s, StalePolicy{});
   EXPECT_NE(row.find("FAILSAFE"), std::string::npos) << row;
   EXPECT_NE(row.find("STALE: thruster"), std::string::npos) << row;
+}
+
+// An abort's status says who carries it, not a bare count: no reader is "no
+// bridge" only once matching had time; a matched reader with a quiet vehicle
+// is not a bridge that is surely there (a killed one stays matched until its
+// lease ends).
+TEST(AbortLink, SaysNoBridgeOnlyAfterTheMatchWaitAndDoubtsAQuietReader) {
+  AbortStatus s;
+  s.state = AbortState::kSent;
+  s.sent = t0;
+  auto has = [](const std::string& text, const char* part) {
+    return text.find(part) != std::string::npos;
+  };
+  EXPECT_TRUE(has(abort_link_text(s, t0 + 1s), "looking for a bridge"));
+  EXPECT_FALSE(has(abort_link_text(s, t0 + 1s), "NO BRIDGE"));
+  EXPECT_TRUE(has(abort_link_text(s, t0 + kMatchWait), "NO BRIDGE: no reader"));
+
+  s.matched = 1;
+  s.ever_matched = true;
+  EXPECT_TRUE(has(abort_link_text(s, t0 + 1s), "1 reader(s) matched, nothing heard"));
+  EXPECT_FALSE(abort_link_quiet(s, t0 + 1s));
+  EXPECT_TRUE(abort_link_quiet(s, t0 + kQuietAfter)) << "never heard since it was sent";
+
+  s.heard = t0 + 2s;
+  EXPECT_TRUE(has(abort_link_text(s, t0 + 2500ms), "vehicle heard 0.5 s ago"));
+  EXPECT_FALSE(abort_link_quiet(s, t0 + 2s + kQuietAfter - 1ms));
+  const std::string quiet = abort_link_text(s, t0 + 8s);
+  EXPECT_TRUE(abort_link_quiet(s, t0 + 8s));
+  EXPECT_TRUE(has(quiet, "nothing heard from the vehicle for 6.0 s")) << quiet;
+  EXPECT_TRUE(has(quiet, "a killed bridge stays matched up to 10 s")) << quiet;
+
+  s.matched = 0;  // its lease ended, or it left
+  EXPECT_TRUE(has(abort_link_text(s, t0 + 1s), "NO BRIDGE any more"));
+}
+
+TEST(AbortLink, TheVehicleIsHeardByItsNewestSampleOfAnyStream) {
+  VehicleView v;
+  EXPECT_EQ(last_heard(v), Clock::time_point{});
+  v.apply(named<lauv_msg_GroundTruth>("lauv_1", 1.0), t0);
+  v.apply(named<lauv_msg_ThrusterState>("lauv_1", 1.0), t0 + 2s);
+  v.apply(named<lauv_msg_DepthSensor>("lauv_1", 1.0), t0 + 1s);
+  EXPECT_EQ(last_heard(v), t0 + 2s);
 }
 
 }  // namespace

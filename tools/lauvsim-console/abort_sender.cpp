@@ -27,6 +27,7 @@ void AbortSender::send(const std::string& vehicle, const std::string& reason,
     } else {
       p.status.state = AbortState::kSent;
       p.status.matched = p.writer->matched();
+      p.status.ever_matched = p.status.matched > 0;
     }
   } catch (const std::exception& e) {
     p.status.state = AbortState::kFailed;
@@ -35,16 +36,40 @@ void AbortSender::send(const std::string& vehicle, const std::string& reason,
   if (p.status.state == AbortState::kFailed)
     spdlog::error("console: abort of '{}' not sent: {}", vehicle, p.status.error);
   else
-    spdlog::warn("console: ABORT sent to '{}' ({}), {} reader(s) matched", vehicle, reason,
-                 p.status.matched);
+    spdlog::warn("console: ABORT sent to '{}' ({})", vehicle, reason);
+  p.told_link = p.told_quiet = false;
 }
 
-void AbortSender::update(const ViewSet& views) {
+// The reader count alone is not the news: matching takes a moment after the
+// writer is made, and a killed bridge stays matched until its lease ends. So
+// the first line waits for a reader or kMatchWait, and later ones say when a
+// reader comes or goes and when the vehicle goes quiet while one is matched.
+void AbortSender::log_link_changes(const std::string& vehicle, Pending& p, std::uint32_t was,
+                                   Clock::time_point now) {
+  const AbortStatus& s = p.status;
+  const bool quiet = abort_link_quiet(s, now);
+  bool tell = false;
+  if (!p.told_link)
+    tell = p.told_link = s.matched > 0 || now - s.sent >= kMatchWait;
+  else
+    tell = (s.matched == 0) != (was == 0) || (quiet && !p.told_quiet);
+  p.told_quiet = quiet;
+  if (tell)
+    spdlog::warn("console: abort of '{}': {}{}", vehicle, abort_link_text(s, now),
+                 s.matched > 0 ? "" : "; the abort waits for one");
+}
+
+void AbortSender::update(const ViewSet& views, Clock::time_point now) {
   for (auto& [vehicle, p] : pending_) {
     if (p.status.state != AbortState::kSent)
       continue;
+    const std::uint32_t was = p.status.matched;
     p.status.matched = p.writer ? p.writer->matched() : 0;
+    p.status.ever_matched = p.status.ever_matched || p.status.matched > 0;
     const VehicleView* v = views.find(vehicle);
+    if (v != nullptr)
+      p.status.heard = last_heard(*v);
+    log_link_changes(vehicle, p, was, now);
     if (v != nullptr && v->thruster.has() && v->thruster.received > p.status.sent &&
         v->thruster.msg.mode == lauv_msg_ACTUATOR_ABORTED) {
       p.status.state = AbortState::kConfirmed;
@@ -64,20 +89,6 @@ std::size_t AbortSender::pending() const noexcept {
   for (const auto& [vehicle, p] : pending_)
     n += p.status.state == AbortState::kSent ? 1 : 0;
   return n;
-}
-
-const char* abort_state_name(AbortState s) noexcept {
-  switch (s) {
-    case AbortState::kNone:
-      return "none";
-    case AbortState::kSent:
-      return "sent, not yet confirmed";
-    case AbortState::kConfirmed:
-      return "confirmed (thruster ABORTED)";
-    case AbortState::kFailed:
-      return "FAILED";
-  }
-  return "?";
 }
 
 }  // namespace lauv::console

@@ -7,26 +7,19 @@
 // sent; then the console's writer is deleted, so a bridge started later does
 // not get it from the console again. (A bridge that forwarded it keeps it in
 // its own latched writer until it restarts: docs/shore.md.) Until then the
-// abort lives only as long as the console: quitting drops it.
+// abort lives only as long as the console: quitting drops it. What it
+// reports about who carries the abort is in abort_status.hpp.
 #pragma once
 
 #include <map>
 #include <memory>
 #include <string>
 
+#include "abort_status.hpp"
 #include "lauv/dds/endpoint.hpp"
 #include "vehicle_view.hpp"
 
 namespace lauv::console {
-
-enum class AbortState { kNone, kSent, kConfirmed, kFailed };
-
-struct AbortStatus {
-  AbortState state = AbortState::kNone;
-  Clock::time_point sent{};
-  std::uint32_t matched = 0;  // readers of the abort (a bridge, a daemon) when last looked
-  std::string error;          // kFailed: why
-};
 
 class AbortSender {
  public:
@@ -35,9 +28,11 @@ class AbortSender {
   /// Writes the abort for `vehicle` now. Never throws: a DDS failure is
   /// reported in the status (kFailed).
   void send(const std::string& vehicle, const std::string& reason, Clock::time_point now);
-  /// Confirms the aborts whose vehicle reports ABORTED since, and refreshes
-  /// the matched counts.
-  void update(const ViewSet& views);
+  /// Confirms the aborts whose vehicle reports ABORTED since, refreshes the
+  /// matched counts and when each vehicle was last heard, and logs what
+  /// changed: a reader found or gone, none within kMatchWait, the vehicle
+  /// quiet for kQuietAfter while a reader is matched.
+  void update(const ViewSet& views, Clock::time_point now);
   AbortStatus status(const std::string& vehicle) const;
   /// Aborts sent and not yet confirmed (quitting would drop them).
   std::size_t pending() const noexcept;
@@ -46,11 +41,13 @@ class AbortSender {
   struct Pending {
     std::unique_ptr<dds::Writer<lauv_msg_Abort>> writer;
     AbortStatus status;
+    bool told_link = false;   // the first "who is there" line was logged
+    bool told_quiet = false;  // the vehicle went quiet while matched: logged
   };
+  void log_link_changes(const std::string& vehicle, Pending& p, std::uint32_t was,
+                        Clock::time_point now);
   const dds::Participant& participant_;
   std::map<std::string, Pending> pending_;
 };
-
-const char* abort_state_name(AbortState s) noexcept;
 
 }  // namespace lauv::console

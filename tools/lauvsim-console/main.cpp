@@ -116,7 +116,9 @@ int run_lines(const Options& o, ShoreSubscriber& sub, ViewSet& views) {
   return 0;
 }
 
-// --abort: send, wait for the vehicle to report ABORTED.
+// --abort: send, wait for the vehicle to report ABORTED. What the operator
+// reads on the way (stderr) and at the end (stdout) says whether anyone
+// carries the abort: abort_status.hpp.
 int run_abort(const Options& o, ShoreSubscriber& sub, ViewSet& views) {
   AbortSender aborts(sub.participant());
   const auto start = Clock::now();
@@ -124,7 +126,7 @@ int run_abort(const Options& o, ShoreSubscriber& sub, ViewSet& views) {
   while (!g_stop.load()) {
     const auto now = Clock::now();
     sub.poll(views, now);
-    aborts.update(views);
+    aborts.update(views, now);
     const AbortStatus s = aborts.status(o.abort_vehicle);
     if (s.state == AbortState::kConfirmed) {
       std::printf("abort %s: confirmed, thruster ABORTED\n", o.abort_vehicle.c_str());
@@ -135,8 +137,12 @@ int run_abort(const Options& o, ShoreSubscriber& sub, ViewSet& views) {
       return 1;
     }
     if (now - start >= seconds(o.abort_timeout_s)) {
-      std::printf("abort %s: NOT confirmed after %g s (%u reader(s) matched)\n",
-                  o.abort_vehicle.c_str(), o.abort_timeout_s, s.matched);
+      // No reader at the end is no bridge, however short the timeout was.
+      const std::string link = s.matched == 0 && !s.ever_matched
+                                   ? "NO BRIDGE: no reader of the abort matched"
+                                   : abort_link_text(s, now);
+      std::printf("abort %s: NOT confirmed after %g s; %s\n", o.abort_vehicle.c_str(),
+                  o.abort_timeout_s, link.c_str());
       return 1;
     }
     std::this_thread::sleep_for(kPoll);
@@ -157,7 +163,7 @@ int run_screen(const Options& o, ShoreSubscriber& sub, ViewSet& views,
   while (!g_stop.load()) {
     const auto now = Clock::now();
     sub.poll(views, now);
-    aborts.update(views);
+    aborts.update(views, now);
     if (now >= next_draw) {
       screen.draw(views, aborts, heading, log->last_formatted(4), now, o.stale);
       next_draw = now + seconds(o.refresh_s);

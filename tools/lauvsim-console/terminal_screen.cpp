@@ -112,9 +112,7 @@ void TerminalScreen::draw(const ViewSet& views, const AbortSender& aborts,
     const AbortStatus a = aborts.status(selected_);
     if (a.state != AbortState::kNone)
       put("  Abort     " + std::string(abort_state_name(a.state)) +
-              (a.state == AbortState::kSent
-                   ? ", " + std::to_string(a.matched) + " reader(s) matched"
-                   : std::string()) +
+              (a.state == AbortState::kSent ? "; " + abort_link_text(a, now) : std::string()) +
               (a.error.empty() ? "" : ": " + a.error),
           A_BOLD);
   }
