@@ -130,7 +130,7 @@ TEST(LauvsimdAutopilot, LockstepMissionGivesTheSameStateHashTwiceAndHoldsDepth) 
 // never come: 7 s.)
 TEST(LauvsimdAutopilot, ALostControllerEndsTheRunAndTheDaemonExitsPromptly) {
   TestDir dir;
-  constexpr int kDomain = 213;
+  constexpr int kDomain = 197;
   std::string text = with_dds(set_key(default_config_text(), "mode:", "lockstep"), kDomain);
   text = set_key(text, "  tick_timeout_s:", "1");
   const auto config = dir.write("config.yaml", text).string();

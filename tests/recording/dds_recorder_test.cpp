@@ -36,7 +36,7 @@ namespace fs = std::filesystem;
 
 dds::DomainConfig test_domain() {
   dds::DomainConfig c;
-  c.domain_id = 181;  // own id: parallel tests do not see each other
+  c.domain_id = 196;  // own id: parallel tests do not see each other
   return c;
 }
 
