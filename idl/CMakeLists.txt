@@ -46,16 +46,22 @@ set(LAUV_IDL_TRAITS "${_traits}")
 configure_file(message_types.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/lauv/idl/message_types.hpp @ONLY)
 
 # The IDL text itself, for recordings: an MCAP channel carries its schema.
-# Preprocessor lines are dropped so the text is one self-contained definition.
+# Preprocessor lines are dropped so the text is one self-contained definition;
+# everything else is the files' bytes as idlc read them. The text is read
+# whole and only ever used quoted: file(STRINGS) and list iteration would
+# split it at every ';' and mangle non-ASCII bytes (the ², ρ, π of comments).
 set(_schema "")
 foreach(_f ${LAUV_IDL_FILES})
-  file(STRINGS ${_f} _lines)
-  foreach(_l IN LISTS _lines)
-    if(NOT _l MATCHES "^#")
-      string(APPEND _schema "${_l}\n")
-    endif()
-  endforeach()
+  file(READ ${_f} _text)
+  string(REGEX REPLACE "\r\n" "\n" _text "${_text}")
+  string(PREPEND _text "\n")
+  string(REGEX REPLACE "\n#[^\n]*" "" _text "${_text}")
+  string(REGEX REPLACE "^\n" "" _text "${_text}")
+  string(APPEND _schema "${_text}")
 endforeach()
+if(_schema MATCHES "\\)lauvidl\"")
+  message(FATAL_ERROR "the IDL text holds the raw-string delimiter of idl_schema.cpp.in")
+endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${LAUV_IDL_FILES})
 set(LAUV_IDL_SCHEMA_TEXT "${_schema}")
 configure_file(idl_schema.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/idl_schema.cpp @ONLY)

@@ -14,3 +14,11 @@ lauv_add_test(recording_record_info_cli_test SOURCES record_info_cli_test.cpp
   LIBS lauv::recording lauv::topics nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_record_info_cli_test PRIVATE LAUVSIM_EXE="$<TARGET_FILE:lauvsim>")
 add_dependencies(recording_record_info_cli_test lauvsim)
+
+# A recording of the real lauvsimd, decoded with Foxglove's own npm packages
+# (@foxglove/omgidl-parser, @foxglove/omgidl-serialization; scripts/install-deps).
+lauv_add_test(recording_foxglove_decoding_test SOURCES foxglove_decoding_test.cpp
+  LIBS lauv::idl nlohmann_json::nlohmann_json)
+target_compile_definitions(recording_foxglove_decoding_test PRIVATE
+  LAUV_NPM_DIR="${PROJECT_SOURCE_DIR}/build/npm" LAUVSIMD_EXE="$<TARGET_FILE:lauvsimd>")
+add_dependencies(recording_foxglove_decoding_test lauvsimd)
