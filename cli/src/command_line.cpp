@@ -12,27 +12,6 @@
 
 namespace lauv::cli {
 
-const char* exit_code_name(int code) noexcept {
-  switch (code) {
-    case kExitOk:
-      return "ok";
-    case kExitFailed:
-      return "failed";
-    case kExitUsage:
-      return "usage";
-    case kExitNoInput:
-      return "noinput";
-    case kExitUnavailable:
-      return "unavailable";
-    case kExitCantCreate:
-      return "cantcreat";
-    case kExitConfig:
-      return "config";
-    default:
-      return "";
-  }
-}
-
 void use_conventions(CLI::App& app, const std::string& codes) {
   app.option_defaults()->always_capture_default();
   app.footer("Exit codes: " + codes + " (docs/cli.md).");
@@ -75,11 +54,11 @@ std::optional<int> parse(CLI::App& app, int argc, const char* const* argv) {
   try {
     app.parse(argc, argv);
     return std::nullopt;
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help: CLI11 prints it
+      app.exit(e);
+      return kExitOk;
+    }
     const std::string name = program_name(app);
     // CLI11 checks required options before unknown ones; a typo of an
     // option is the problem to name, not the option it left missing.

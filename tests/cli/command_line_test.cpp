@@ -162,14 +162,5 @@ TEST_F(Files, AnOutputFileThatCannotBeCreatedExits73AndOneThatCanIsKept) {
   EXPECT_EQ(fs::file_size(kept), 3u);
 }
 
-TEST(ExitCodes, EachHasItsSysexitsName) {
-  EXPECT_STREQ(exit_code_name(kExitUsage), "usage");
-  EXPECT_STREQ(exit_code_name(kExitNoInput), "noinput");
-  EXPECT_STREQ(exit_code_name(kExitUnavailable), "unavailable");
-  EXPECT_STREQ(exit_code_name(kExitCantCreate), "cantcreat");
-  EXPECT_STREQ(exit_code_name(kExitConfig), "config");
-  EXPECT_STREQ(exit_code_name(2), "");
-}
-
 }  // namespace
 }  // namespace lauv::cli

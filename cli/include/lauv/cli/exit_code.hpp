@@ -1,7 +1,7 @@
 // The exit codes of every lauvsim program, one table (docs/cli.md): the
 // sysexits.h numbers where one fits, so that a systemd unit
 // (RestartPreventExitStatus=), a script or a campaign reads a code the same
-// way from every binary. tests/tools/exit_codes_test.py holds each program
+// way from every binary. tests/tools/cli_conventions_test.py holds each program
 // to the table in docs/cli.md.
 #pragma once
 
@@ -28,8 +28,5 @@ enum ExitCode : int {
   /// of range, a file it names missing).
   kExitConfig = 78,
 };
-
-/// The name of a code in docs/cli.md's table ("usage"), "" for a code not in it.
-const char* exit_code_name(int code) noexcept;
 
 }  // namespace lauv::cli
