@@ -1,6 +1,7 @@
 // lauvsimd: the simulator daemon. See lauv/daemon/daemon.hpp and docs/.
 #include "lauv/cli/command_line.hpp"
 #include "lauv/daemon/daemon.hpp"
+#include "lauv/dds/domain.hpp"
 
 int main(int argc, char** argv) {
   using namespace lauv::daemon;
@@ -27,8 +28,9 @@ int main(int argc, char** argv) {
   auto* seed = app.add_option("--seed", o.seed.emplace(), "Master seed, overrides the file");
   app.add_option("--scenario", scenario, "Scenario file of timed actuator commands")
       ->check(cli::input_file("--scenario"));
-  auto* domain = app.add_option("--domain", o.domain.emplace(), "DDS domain id, overrides the file")
-                     ->check(cli::domain_id());
+  auto* domain = app.add_option(
+      "--domain", o.domain.emplace(),
+      "DDS domain id (0.." + std::to_string(lauv::dds::kMaxDomainId) + "), overrides the file");
   std::string record;
   app.add_option("--record", record,
                  "Record every published and received DDS sample to this MCAP file");

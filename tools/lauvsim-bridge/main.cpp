@@ -176,12 +176,11 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config, "bridge configuration (config/bridge/shore-link.yaml)")
       ->required()
       ->check(cli::input_file("--config"));
-  app.add_option("--vehicle", o.vehicle, "vehicle name (replaces the file's)")
-      ->check(cli::vehicle_name());
-  app.add_option("--vehicle-domain", o.vehicle_domain, "the daemon's DDS domain id")
-      ->check(cli::domain_id());
-  app.add_option("--shore-domain", o.shore_domain, "the shore's DDS domain id")
-      ->check(cli::domain_id());
+  // The name and domains are checked with the file's, by its rules (run()).
+  app.add_option("--vehicle", o.vehicle, "vehicle name (replaces the file's)");
+  const std::string ids = " (0.." + std::to_string(lauv::dds::kMaxDomainId) + ")";
+  app.add_option("--vehicle-domain", o.vehicle_domain, "the daemon's DDS domain id" + ids);
+  app.add_option("--shore-domain", o.shore_domain, "the shore's DDS domain id" + ids);
   app.add_option("--vehicle-profile", o.vehicle_profile,
                  "Cyclone XML for the vehicle side (\"\": built-in loopback)")
       ->check(cli::input_file("--vehicle-profile", cli::EmptyValue::kMeansBuiltIn));
