@@ -158,9 +158,8 @@ std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
   return std::make_unique<recording::DdsRecorder>(p, topics, path, o);
 }
 
-/// Builds what the run needs; false, with the reason logged, if something
-/// cannot be had.
-/// nullopt when every resource is there, else the exit code of the first missing one (logged).
+/// Builds what the run needs: nullopt when everything is there, else the exit
+/// code of the first thing that cannot be had (the reason logged).
 std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenario,
                            const DaemonOptions& options) {
   if (!options.json_summary.empty()) {
