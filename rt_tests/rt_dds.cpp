@@ -27,6 +27,7 @@
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/rt_tests/child_process.hpp"
+#include "lauv/rt_tests/install_paths.hpp"
 #include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
 
@@ -117,12 +118,13 @@ int main(int argc, char** argv) {
                        "0 measured, 1 the daemon failed, 64 usage, 66 no such daemon binary, 69 "
                        "DDS unavailable, 73 cannot create an output file");
   int duration = 10, domain = 151, perf_domain = 152;
-  std::string json_path, lauvsimd = LAUVSIMD_PATH, samples_path;
+  std::string json_path, lauvsimd = rt_tests::lauvsimd_path(), samples_path;
   app.add_option("--duration", duration, "seconds of each measurement")
       ->check(CLI::Range(2, 86400));
   app.add_option("--domain", domain, "DDS domain of lauvsimd")->check(cli::domain_id());
   app.add_option("--ddsperf-domain", perf_domain, "DDS domain of ddsperf")->check(cli::domain_id());
-  app.add_option("--lauvsimd", lauvsimd, "the daemon binary (default: this build's)")
+  app.add_option("--lauvsimd", lauvsimd,
+                 "the daemon binary (default: this build's, else the installed one)")
       ->default_str("")  // a path of the build machine, not a value to show
       ->check(cli::input_file("--lauvsimd"));
   app.add_option("--json", json_path, "write the figures as JSON")
@@ -137,7 +139,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot create a temporary folder\n");
     return 1;
   }
-  const std::string cfg_dir = LAUV_SOURCE_DIR "/config/";
+  const std::string cfg_dir = rt_tests::config_dir() + "/";
   std::string text = rt_tests::read_text(cfg_dir + "lauvsimd.yaml");
   try {
     text = replace_once(text, "vehicle_file: vehicles/lauv.yaml",
@@ -221,8 +223,7 @@ int main(int argc, char** argv) {
   }
 
   // Baseline: ddsperf ping/pong at the loop rate, loopback profile.
-  const std::string uri =
-      "CYCLONEDDS_URI=file://" LAUV_SOURCE_DIR "/config/cyclonedds/vehicle-local.xml";
+  const std::string uri = "CYCLONEDDS_URI=file://" + cfg_dir + "cyclonedds/vehicle-local.xml";
   const std::string pong_log = std::string(dir) + "/pong.log",
                     ping_log = std::string(dir) + "/ping.log";
   const std::string d = std::to_string(perf_domain);

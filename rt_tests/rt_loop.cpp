@@ -28,6 +28,7 @@
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/rt_tests/alloc_counter.hpp"
 #include "lauv/rt_tests/child_process.hpp"
+#include "lauv/rt_tests/install_paths.hpp"
 #include "lauv/rt_tests/report_io.hpp"
 #include "lauv/rt_tests/stats.hpp"
 
@@ -38,9 +39,10 @@ constexpr std::int64_t kWarmupTicks = 100;  // as LoopRunner's steady_rusage
 
 // config/lauvsimd.yaml with vehicles lauv_2..lauv_N added, 20 m apart.
 std::string config_text(int vehicles) {
-  std::string text = rt_tests::read_text(LAUV_SOURCE_DIR "/config/lauvsimd.yaml");
+  const std::string path = rt_tests::config_dir() + "/lauvsimd.yaml";
+  std::string text = rt_tests::read_text(path);
   if (text.empty())
-    throw std::runtime_error("cannot read " LAUV_SOURCE_DIR "/config/lauvsimd.yaml");
+    throw std::runtime_error("cannot read " + path);
   std::string extra;
   for (int i = 2; i <= vehicles; ++i) {
     extra += "\n  - name: lauv_" + std::to_string(i) +
@@ -101,7 +103,7 @@ int main(int argc, char** argv) {
   daemon::DaemonConfig config;
   try {
     config = daemon::parse_daemon_config(config_text(vehicles), "rt-loop (config/lauvsimd.yaml)",
-                                         LAUV_SOURCE_DIR "/config");
+                                         rt_tests::config_dir());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lauvsim-rt-loop: configuration: %s\n", e.what());
     return cli::kExitConfig;
