@@ -61,14 +61,16 @@ Status lock_all_memory() {
     case EPERM:
       msg << " (EPERM). RLIMIT_MEMLOCK is " << detail::rlimit_to_string(limit)
           << " bytes and the process " << (cap_ipc_lock ? "has" : "lacks") << " CAP_IPC_LOCK. "
-          << kHowToAllowLocking;
+          << kHowToAllowLocking
+          << detail::hard_limit_note(RLIMIT_MEMLOCK, "LimitMEMLOCK=", "MEMLOCK");
       return Error{ErrorCode::kPermissionDenied, err, msg.str()};
     case ENOMEM:
       msg << " (ENOMEM). ";
       if (!cap_ipc_lock) {
         msg << "The process maps " << mapped_bytes() << " bytes but RLIMIT_MEMLOCK is "
             << detail::rlimit_to_string(limit) << " bytes and it lacks CAP_IPC_LOCK. "
-            << kHowToAllowLocking;
+            << kHowToAllowLocking
+            << detail::hard_limit_note(RLIMIT_MEMLOCK, "LimitMEMLOCK=", "MEMLOCK");
         return Error{ErrorCode::kResourceLimit, err, msg.str()};
       }
       msg << "There is not enough free RAM to lock the " << mapped_bytes()

@@ -28,6 +28,26 @@ rlim_t soft_rlimit(int resource) noexcept {
   return lim.rlim_cur;
 }
 
+rlim_t hard_rlimit(int resource) noexcept {
+  rlimit lim{};
+  if (getrlimit(static_cast<__rlimit_resource_t>(resource), &lim) != 0)
+    return RLIM_INFINITY;
+  return lim.rlim_max;
+}
+
+std::string hard_limit_note(int resource, const char* unit_key, const char* nspawn_key) {
+  const rlim_t hard = hard_rlimit(resource);
+  if (hard == RLIM_INFINITY || hard > soft_rlimit(resource))
+    return "";
+  return std::string(" The hard limit is ") + rlimit_to_string(hard) +
+         " as well, and only a process with CAP_SYS_RESOURCE can raise it: systemd applies " +
+         unit_key + " with the closest value it may set, without a message, so a unit's " +
+         unit_key + " is capped by the service manager's own hard limit when the manager lacks " +
+         "that capability (systemd as PID 1 of a container). Raise it where the container is "
+         "started (systemd-nspawn --rlimit=" +
+         nspawn_key + "=..., docker run --ulimit) or on the parent that set it.";
+}
+
 std::string rlimit_to_string(rlim_t value) {
   if (value == RLIM_INFINITY)
     return "unlimited";

@@ -78,7 +78,8 @@ Error scheduling_refused(const ThreadConfig& config, int err) {
         << config.priority << " or higher in the systemd unit, `ulimit -r " << config.priority
         << "`, or an rtprio line in /etc/security/limits.conf) or grant CAP_SYS_NICE (run as "
            "root, AmbientCapabilities=CAP_SYS_NICE in the unit, or `setcap cap_sys_nice+ep` "
-           "on the binary); otherwise configure SCHED_OTHER and accept degraded timing.";
+           "on the binary); otherwise configure SCHED_OTHER and accept degraded timing."
+        << detail::hard_limit_note(RLIMIT_RTPRIO, "LimitRTPRIO=", "RTPRIO");
   } else {
     msg << "The process has " << (cap_sys_nice ? "CAP_SYS_NICE" : "no CAP_SYS_NICE")
         << " and RLIMIT_RTPRIO " << detail::rlimit_to_string(rtprio)

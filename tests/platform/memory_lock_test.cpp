@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -90,6 +91,25 @@ TEST(LockAllMemory, LimitTooSmallForTheProcessIsReportedWithBothSizes) {
   EXPECT_THAT(child.output, HasSubstr("RLIMIT_MEMLOCK is 65536 bytes"));
   EXPECT_THAT(child.output, HasSubstr("The process maps "));
   EXPECT_THAT(child.output, HasSubstr("LimitMEMLOCK=infinity"));
+}
+
+// A hard limit as low as the soft one is what a unit's LimitMEMLOCK= cannot
+// lift when the service manager lacks CAP_SYS_RESOURCE (a container's PID 1):
+// the message says so instead of only advising the unit setting.
+TEST(LockAllMemory, AHardLimitAsLowAsTheSoftOneIsNamedAsWhatCapsTheUnitSetting) {
+  const auto child = test_support::run_unprivileged({{RLIMIT_MEMLOCK, 65536}}, [] {
+    rlimit lim{};
+    getrlimit(RLIMIT_MEMLOCK, &lim);
+    if (lim.rlim_max != 65536)
+      return std::string("SETUP: hard limit ") + std::to_string(lim.rlim_max);
+    const Status s = lock_all_memory();
+    return s.ok() ? std::string("UNEXPECTED: locked") : s.error().message;
+  });
+  ASSERT_TRUE(child.exited_normally) << child.output;
+  ASSERT_THAT(child.output, Not(HasSubstr("SETUP:")));
+  EXPECT_THAT(child.output, HasSubstr("The hard limit is 65536 as well"));
+  EXPECT_THAT(child.output, HasSubstr("capped by the service manager's own hard limit"));
+  EXPECT_THAT(child.output, HasSubstr("systemd-nspawn --rlimit=MEMLOCK="));
 }
 
 TEST(LockAllMemory, LocksCurrentAndFutureMemoryWhenPermitted) {
