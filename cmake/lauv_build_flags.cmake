@@ -8,6 +8,17 @@ target_compile_options(lauv_build_flags INTERFACE
   -ffp-contract=off -fno-fast-math
   $<$<BOOL:${LAUV_WERROR}>:-Werror>)
 
+# Debian's hardening (dpkg-buildflags with hardening=+all; lintian checks the
+# packaged programs for it): stack protector, fortified libc calls where the
+# compiler optimises (glibc refuses _FORTIFY_SOURCE at -O0), full RELRO with
+# immediate binding. PIE is GCC's default on Debian. Not in sanitizer builds,
+# whose runtimes replace the fortified calls.
+if(LAUV_SANITIZER STREQUAL "")
+  target_compile_options(lauv_build_flags INTERFACE -fstack-protector-strong
+    -fstack-clash-protection $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-D_FORTIFY_SOURCE=2>)
+  target_link_options(lauv_build_flags INTERFACE LINKER:-z,relro LINKER:-z,now)
+endif()
+
 if(LAUV_SANITIZER STREQUAL "address")
   target_compile_options(lauv_build_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
