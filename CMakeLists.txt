@@ -52,3 +52,6 @@ if(LAUV_BUILD_BENCH AND NOT LAUV_SANITIZER)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Last: CPack packages the install components that exist by now (`make package`).
+add_subdirectory(packaging)

@@ -8,7 +8,7 @@ SHELL := /bin/bash
 CMAKE ?= cmake
 CTEST ?= ctest
 
-.PHONY: deps build run test test-release test-asan test-tsan test-arm64 bench format format-check clean
+.PHONY: deps build run test test-release test-system test-asan test-tsan test-arm64 package package-amd64 package-arm64 bench format format-check clean
 
 deps:
 	@scripts/install-deps
@@ -43,7 +43,15 @@ test-asan: build-asan
 test-tsan: build-tsan
 	$(CTEST) --preset tsan -j2
 
-test: test-release test-asan test-tsan
+# The packages of the release build, judged by lintian, then installed and
+# checked in a Debian 12 container booted with systemd as PID 1 (tests/system,
+# docs/deployment.md). Builds the container tree on first use (cached in
+# /var/cache/lauvsim/container); says why it skipped on a machine that cannot
+# boot one.
+test-system: build-release
+	$(CTEST) --preset system
+
+test: test-release test-system test-asan test-tsan
 
 # The aarch64 cross build (Debian's cross toolchain and arm64 libraries) with
 # its unit tests run under qemu-user; installs what is missing first
@@ -54,6 +62,28 @@ test-arm64:
 	$(CMAKE) --preset arm64 >/dev/null
 	$(CMAKE) --build --preset arm64
 	$(CTEST) --preset arm64 -j2
+
+# The Debian packages lauvsim, lauvsim-tools and lauvsim-shore for amd64 (from
+# the release build) and arm64 (from the cross build), in build/packages/
+# (docs/deployment.md, "Packages").
+package: package-amd64 package-arm64
+
+package-amd64: build-release
+	cd build/release && cpack
+	mkdir -p build/packages && cp build/release/packages/*.deb build/packages/
+	@ls -1 build/packages/*_amd64.deb
+
+# Only the packaged programs: the arm64 tests are make test-arm64's.
+PACKAGED_TARGETS := lauvsimd lauvsim lauvsim-autopilot lauvsim-foxglove lauvsim-rt-timer \
+  lauvsim-rt-loop lauvsim-rt-dds lauvsim-bridge lauvsim-console lauv_package_changelog
+
+package-arm64:
+	@scripts/install-deps-arm64
+	$(CMAKE) --preset arm64 >/dev/null
+	$(CMAKE) --build --preset arm64 --target $(PACKAGED_TARGETS)
+	cd build/arm64 && cpack
+	mkdir -p build/packages && cp build/arm64/packages/*.deb build/packages/
+	@ls -1 build/packages/*_arm64.deb
 
 bench: build-release
 	build/release/bench/lauvsim-bench

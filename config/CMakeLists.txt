@@ -1,3 +1,6 @@
+# Components: lauvsim-config (the daemon's files, package lauvsim), lauvsim-shore
+# (the bridge's), lauvsim-tools (the autopilot's missions, the Foxglove layout):
+# packaging/CMakeLists.txt.
 # config/: the daemon's default configuration, the LAUV vehicle file and the
 # example scenarios, installed as
 #   <sysconfdir>/lauvsim/lauvsimd.yaml       (/etc/lauvsim/ for the prefix /usr)
@@ -17,18 +20,20 @@ install(DIRECTORY vehicles/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/vehicles
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY devices/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/devices
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml" PATTERN "*.hist")
-install(DIRECTORY cyclonedds/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/cyclonedds
-  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.xml")
+install(FILES cyclonedds/vehicle-local.xml DESTINATION ${LAUV_INSTALL_CONFIGDIR}/cyclonedds
+  COMPONENT lauvsim-config)
+install(FILES cyclonedds/shore-link.xml DESTINATION ${LAUV_INSTALL_CONFIGDIR}/cyclonedds
+  COMPONENT lauvsim-shore)
 install(DIRECTORY fastdds/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/fastdds
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.xml")
 # lauvsim-bridge's profiles: <sysconfdir>/lauvsim/bridge/*.yaml (they name ../cyclonedds/)
 install(DIRECTORY bridge/ DESTINATION ${LAUV_INSTALL_CONFIGDIR}/bridge
-  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
+  COMPONENT lauvsim-shore FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY scenarios/ DESTINATION ${LAUV_INSTALL_SCENARIODIR}
   COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
 # lauvsim-autopilot's example missions: <datadir>/lauvsim/missions/*.yaml
 install(DIRECTORY missions/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lauvsim/missions
-  COMPONENT lauvsim-config FILES_MATCHING PATTERN "*.yaml")
+  COMPONENT lauvsim-tools FILES_MATCHING PATTERN "*.yaml")
 # The Foxglove layout (docs/foxglove.md): data, not configuration.
 install(FILES foxglove/lauvsim-layout.json DESTINATION ${CMAKE_INSTALL_DATADIR}/lauvsim/foxglove
-  COMPONENT lauvsim-config)
+  COMPONENT lauvsim-tools)

@@ -31,4 +31,4 @@ target_compile_definitions(lauv_daemon PRIVATE LAUVSIM_VERSION="${PROJECT_VERSIO
 
 add_executable(lauvsimd src/main.cpp)
 target_link_libraries(lauvsimd PRIVATE lauv::daemon lauv::cli lauv::build_flags)
-install(TARGETS lauvsimd RUNTIME DESTINATION ${CMAKE_INSTALL_SBINDIR})
+install(TARGETS lauvsimd RUNTIME DESTINATION ${CMAKE_INSTALL_SBINDIR} COMPONENT lauvsim-daemon)

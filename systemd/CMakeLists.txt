@@ -14,8 +14,16 @@ install(FILES lauvsim.sysusers DESTINATION ${LAUV_INSTALL_SYSUSERSDIR}
   RENAME lauvsim.conf COMPONENT lauvsim-systemd)
 lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsimd.default
   ${LAUV_INSTALL_DEFAULTDIR} lauvsimd lauvsim-systemd)
-lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsim-bridge.service
-  ${LAUV_INSTALL_UNITDIR} lauvsim-bridge.service lauvsim-systemd
-  "/usr/bin/lauvsim-bridge" "${CMAKE_INSTALL_FULL_BINDIR}/lauvsim-bridge")
-install(FILES ${PROJECT_SOURCE_DIR}/docs/deployment.md ${PROJECT_SOURCE_DIR}/docs/shore.md
+install(FILES ${PROJECT_SOURCE_DIR}/docs/deployment.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT lauvsim-systemd)
+
+# The bridge is in the package lauvsim-shore, which can be installed without
+# lauvsim: it brings the same user definition (identical lines in two sysusers
+# files create one user).
+lauv_install_rendered(${CMAKE_CURRENT_SOURCE_DIR}/lauvsim-bridge.service
+  ${LAUV_INSTALL_UNITDIR} lauvsim-bridge.service lauvsim-shore
+  "/usr/bin/lauvsim-bridge" "${CMAKE_INSTALL_FULL_BINDIR}/lauvsim-bridge")
+install(FILES lauvsim.sysusers DESTINATION ${LAUV_INSTALL_SYSUSERSDIR}
+  RENAME lauvsim-shore.conf COMPONENT lauvsim-shore)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/shore.md
+  DESTINATION ${CMAKE_INSTALL_DOCDIR}-shore COMPONENT lauvsim-shore)

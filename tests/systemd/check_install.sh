@@ -34,7 +34,7 @@ for f in sbin/lauvsimd bin/lauvsim bin/lauvsim-bridge bin/lauvsim-console; do
 done
 for f in lib/systemd/system/lauvsimd.service lib/systemd/system/lauvsim-bridge.service \
   lib/sysusers.d/lauvsim.conf share/lauvsim/scenarios/dive.yaml share/doc/lauvsim/deployment.md \
-  share/doc/lauvsim/shore.md; do
+  share/doc/lauvsim-shore/shore.md lib/sysusers.d/lauvsim-shore.conf; do
   [[ -f $p/$f ]] || bad "$f is not installed"
 done
 for f in default/lauvsimd lauvsim/lauvsimd.yaml lauvsim/vehicles/lauv.yaml; do

@@ -22,4 +22,4 @@ add_executable(lauvsim-autopilot
 )
 target_link_libraries(lauvsim-autopilot PRIVATE
   lauv::autopilot lauv::topics lauv::cli nlohmann_json::nlohmann_json lauv::build_flags)
-install(TARGETS lauvsim-autopilot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lauvsim-autopilot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lauvsim-tools)

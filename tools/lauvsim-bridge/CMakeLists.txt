@@ -16,4 +16,4 @@ add_executable(lauvsim-bridge
 target_link_libraries(lauvsim-bridge PRIVATE
   lauv_bridge_config lauv::topics lauv::cli nlohmann_json::nlohmann_json spdlog::spdlog
   lauv::build_flags)
-install(TARGETS lauvsim-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lauvsim-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lauvsim-shore)

@@ -21,4 +21,4 @@ add_executable(lauvsim-console main.cpp terminal_screen.cpp)
 target_include_directories(lauvsim-console PRIVATE ${CURSES_INCLUDE_DIRS})
 target_link_libraries(lauvsim-console PRIVATE lauv::console spdlog::spdlog ${CURSES_LIBRARIES}
   lauv::cli lauv::build_flags)
-install(TARGETS lauvsim-console RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lauvsim-console RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lauvsim-shore)

@@ -19,7 +19,7 @@ target_link_libraries(lauv_foxglove
 add_executable(lauvsim-foxglove main.cpp dds_channels.cpp)
 target_link_libraries(lauvsim-foxglove PRIVATE lauv::foxglove lauv::topics lauv::cli
   spdlog::spdlog lauv::build_flags)
-install(TARGETS lauvsim-foxglove RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lauvsim-foxglove RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lauvsim-tools)
 target_compile_definitions(lauvsim-foxglove PRIVATE LAUV_VERSION="${PROJECT_VERSION}")
 
 # Boost.Asio uses std::atomic_thread_fence, which GCC's -fsanitize=thread

@@ -10,5 +10,5 @@ add_executable(lauvsim
 )
 target_link_libraries(lauvsim PRIVATE
   lauv::model lauv::recording lauv::cli nlohmann_json::nlohmann_json lauv::build_flags)
-install(TARGETS lauvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lauvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lauvsim-tools)
 
