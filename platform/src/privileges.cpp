@@ -43,9 +43,9 @@ std::string hard_limit_note(int resource, const char* unit_key, const char* nspa
          " as well, and only a process with CAP_SYS_RESOURCE can raise it: systemd applies " +
          unit_key + " with the closest value it may set, without a message, so a unit's " +
          unit_key + " is capped by the service manager's own hard limit when the manager lacks " +
-         "that capability (systemd as PID 1 of a container). Raise it where the container is "
-         "started (systemd-nspawn --rlimit=" +
-         nspawn_key + "=..., docker run --ulimit) or on the parent that set it.";
+         "that capability (e.g. systemd as PID 1 of a container whose host lacks it). Raise it "
+         "where the limit comes from: the container's host (systemd-nspawn --rlimit=" +
+         nspawn_key + "=..., docker run --ulimit) or the parent that set it.";
 }
 
 std::string rlimit_to_string(rlim_t value) {

@@ -22,10 +22,10 @@ rlim_t hard_rlimit(int resource) noexcept;
 /// the hard limit, which only a process with CAP_SYS_RESOURCE can raise. A
 /// systemd unit's `unit_key` (LimitMEMLOCK=, LimitRTPRIO=) is applied with the
 /// closest value the service manager may set, silently, so a manager without
-/// that capability (systemd as PID 1 of a container) cannot honour it: the
-/// limit must be raised where the container is started (`nspawn_key`, e.g.
-/// MEMLOCK for systemd-nspawn --rlimit=MEMLOCK=infinity). "" if the hard limit
-/// is above the soft one (then ulimit can raise it).
+/// that capability (systemd as PID 1 of a container whose host lacks it)
+/// cannot honour it: the limit must be raised where it comes from (`nspawn_key`,
+/// e.g. MEMLOCK for systemd-nspawn --rlimit=MEMLOCK=infinity). "" if the hard
+/// limit is above the soft one (then ulimit can raise it).
 std::string hard_limit_note(int resource, const char* unit_key, const char* nspawn_key);
 
 /// "unlimited" or the number in decimal.

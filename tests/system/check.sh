@@ -254,9 +254,9 @@ syscall_filter)
 
 # SCHED_FIFO and locked memory through the unit's LimitRTPRIO=/LimitMEMLOCK=
 # alone (the user has no capabilities), where the container lets them
-# through. Where it does not (its PID 1's hard limits are lower: it cannot
-# raise them without CAP_SYS_RESOURCE, and neither could the host that
-# started it), the daemon runs degraded and names the hard limit as the cap.
+# through. Where it does not (its PID 1's hard limits are lower and it has no
+# CAP_SYS_RESOURCE to raise them, because the host's root lacks it too), the
+# daemon runs degraded and names the hard limit as the cap.
 realtime_limits)
   pid=$(main_pid)
   limits=$(ic cat /proc/"$pid"/limits)

@@ -79,12 +79,12 @@ boot_container() {
   shift
   rm -rf "$state/tree"
   cp -a --reflink=auto "$LAUV_CONTAINER_CACHE/base" "$state/tree"
-  # The limits the unit asks for (LimitRTPRIO=90, LimitMEMLOCK=infinity) are
-  # capped by the container's PID 1, which has no CAP_SYS_RESOURCE, so it
-  # needs them raised here. --rlimit can raise them only where this shell may
-  # (CAP_SYS_RESOURCE); on a machine whose root lacks it (the development VM:
-  # RTPRIO 0, MEMLOCK 8 MiB) nspawn keeps the inherited ones without a word,
-  # and the realtime_limits check then checks the degraded path instead.
+  # The limits the unit asks for (LimitRTPRIO=90, LimitMEMLOCK=infinity) get
+  # through only if the container's PID 1 may raise its hard limits
+  # (CAP_SYS_RESOURCE, which nspawn keeps if this shell has it) or already has
+  # them: --rlimit gives them. On a machine whose root lacks the capability
+  # (the development VM: RTPRIO 0, MEMLOCK 8 MiB) neither works, nspawn says
+  # nothing, and the realtime_limits check checks the degraded path instead.
   systemd-nspawn -D "$state/tree" --boot --private-network --register=no --keep-unit \
     --console=pipe --machine=lauvsim-test --rlimit=RTPRIO=95 --rlimit=MEMLOCK=infinity \
     "$@" >"$state/boot.log" 2>&1 </dev/null &

@@ -5,8 +5,13 @@ Exit 1 if the summary lacks them."""
 import json
 import sys
 
-s = json.load(open(sys.argv[1]))
 label = sys.argv[2] if len(sys.argv) > 2 else sys.argv[1]
+try:
+    with open(sys.argv[1]) as f:
+        s = json.load(f)
+except (OSError, ValueError) as e:
+    print(f"{label}: cannot read the summary: {e}")
+    sys.exit(1)
 t = s.get("telemetry") or {}
 w = t.get("wakeup_us") or {}
 e = t.get("exec_us") or {}
