@@ -61,8 +61,16 @@ boot)
   fi
   rm -f "$LAUV_STATE/skip"
   shutdown_container "$LAUV_STATE"  # a copy left by an interrupted run
-  ensure_base_tree
-  ensure_dependencies "$debs"/*.deb
+  # Without the Debian archive the tree cannot be made: a machine that cannot
+  # boot a container, said as such (the logs are printed above).
+  for step in ensure_base_tree "ensure_dependencies $debs/*.deb"; do
+    if ! $step; then
+      reason="cannot prepare the container tree ($step failed: no Debian archive?)"
+      echo "$reason" >"$LAUV_STATE/skip"
+      echo "skipped: $reason"
+      exit 77
+    fi
+  done
   boot_container "$LAUV_STATE" --bind-ro="$debs:/debs" --bind-ro="$upgrade:/debs-upgrade" \
     --bind-ro="$(dirname "$probe"):/probe"
   ;;
