@@ -38,12 +38,6 @@ wait_state() {
 # variable, not a pipe into grep -q: with pipefail, grep's early exit would
 # fail the pipe.
 unit_log() { ic journalctl --no-pager -o cat -u "$1" -n "$2"; }
-# The daemon's journal lines of its current invocation, as JSON lines.
-invocation_journal() {
-  local id
-  id=$(prop lauvsimd.service InvocationID)
-  ic journalctl --no-pager -o json "_SYSTEMD_INVOCATION_ID=$id" SYSLOG_IDENTIFIER=lauvsimd
-}
 
 if [[ $name != boot && -f $LAUV_STATE/skip ]]; then
   echo "skipped: $(cat "$LAUV_STATE/skip")"
