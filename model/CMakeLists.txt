@@ -14,6 +14,7 @@ add_library(lauv_model
   src/seawater.cpp
   src/rk4_integrator.cpp
   src/ode_coupling.cpp
+  src/ode_error.cpp
   src/world.cpp
   src/analysis/characteristic_polynomial.cpp
   src/analysis/poles.cpp

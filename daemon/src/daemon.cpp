@@ -175,8 +175,8 @@ std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Sc
   try {
     r.sim = std::make_unique<Simulation>(config, scenario);
   } catch (const std::exception& e) {
-    spdlog::error("cannot start: {}", e.what());
-    return kExitFailed;
+    spdlog::error("cannot start: the world cannot be built: {}", e.what());
+    return kExitConfig;
   }
   if (!options.trace.empty()) {
     try {
@@ -217,6 +217,16 @@ std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Sc
 }
 
 // --- the summary -------------------------------------------------------------
+
+/// What ODE said during the run (ode_error.hpp), read after the loop joined.
+void report_ode(const model::World& world) {
+  if (!world.ode_error().empty())
+    spdlog::critical("the world stopped at tick {}: {}", world.tick() + 1, world.ode_error());
+  if (world.ode_message_count() > 0) {
+    spdlog::warn("ODE raised {} message(s) during the run; the last: {}", world.ode_message_count(),
+                 world.last_ode_message());
+  }
+}
 
 RunSummary summarise(const DaemonConfig& c, const RunResources& r, const TelemetrySnapshot& total,
                      const RealtimeReport& rt) {
@@ -327,6 +337,7 @@ int run(const DaemonConfig& config, const DaemonOptions& options, RunResources& 
                         signals);
   supervisor.run();
   loop.join();
+  report_ode(r.sim->world());
   output.join();
   if (r.dds)
     r.dds->join();
@@ -366,6 +377,15 @@ int run_daemon(const DaemonOptions& options) {
   if (const std::optional<int> code = configure(options, config, scenario))
     return *code;
   if (options.check_config) {
+    // The world is built too (ODE's bodies, the drivers): what this calls OK
+    // is what the daemon would run, not only what the readers accept.
+    try {
+      const Simulation world(config, scenario);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "lauvsimd: invalid configuration: the world cannot be built: %s\n",
+                   e.what());
+      return kExitConfig;
+    }
     print_config_ok(config, scenario);
     return kExitOk;
   }

@@ -49,6 +49,13 @@ void ConfigValidator::number(const char* key, double written, const Field& f) {
   // Values set in memory may be anything; a file's numbers are finite already.
   if (std::isnan(written) || (std::isinf(written) && !f.infinity))
     fail(key, "must be a finite number, got " + config_number(written));
+  // A subnormal number is no physical quantity, and arithmetic on it loses
+  // precision (and on some CPUs takes a hundred times longer).
+  if (std::fpclassify(written) == FP_SUBNORMAL)
+    fail(key,
+         "must be zero or a normal floating-point number (at least 2.2e-308 in "
+         "magnitude), got " +
+             config_number(written));
   if (!f.range.contains(written)) {
     const std::string unit = f.unit[0] != '\0' ? std::string(" ") + f.unit : "";
     const std::string why = f.why[0] != '\0' ? std::string(": ") + f.why : "";

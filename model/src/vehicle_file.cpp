@@ -67,6 +67,73 @@ std::string fin_moment(double moment, double expected, const char* formula) {
          "by the force coefficient and x_fin";
 }
 
+std::string within(double v, double lo, double hi, const char* unit, const char* why) {
+  if (v >= lo && v <= hi)
+    return "";
+  return "is " + config_number(v) + " " + unit + " but must be in [" + config_number(lo) + ", " +
+         config_number(hi) + "] " + unit + " for a vehicle of the LAUV's kind: " + why;
+}
+
+std::string buoyancy_ratio(const VehicleParams& p) {
+  const double ratio = p.mass.buoyancy / p.mass.weight;
+  if (ratio >= 0.5 && ratio <= 2.0)
+    return "";
+  return "is " + config_number(ratio) +
+         " times the weight but must be within [0.5, 2] of it: an AUV is trimmed near neutral "
+         "buoyancy, and its restoring moments assume it";
+}
+
+std::string inertia(const VehicleParams& p, double value) {
+  // No body of mass m within a length L has a moment of inertia above m·L²
+  // about an axis through it; far below it the rotation is too stiff for the
+  // fixed step, and the Cholesky factorisations (Eigen's and ODE's) see
+  // entries of wildly different scales.
+  const double scale = p.mass.mass * p.hull.length * p.hull.length;
+  if (value <= scale && value >= 1e-6 * scale)
+    return "";
+  return "is " + config_number(value) + " kg·m² but must be in [1e-6, 1] × m·L² = [" +
+         config_number(1e-6 * scale) + ", " + config_number(scale) +
+         "] kg·m²: no body of this mass and length has more, and one with far less cannot be "
+         "integrated at a fixed step";
+}
+
+std::string cg_offset(const VehicleParams& p) {
+  const double half = p.hull.length / 2;
+  if (p.mass.r_g.norm() <= half)
+    return "";
+  return "puts the CG " + config_number(p.mass.r_g.norm()) +
+         " m from the CB, outside the hull (more than L/2 = " + config_number(half) + " m)";
+}
+
+std::string added_mass_scale(const VehicleParams& p, int i) {
+  const MassProperties& mp = p.mass;
+  const AddedMass& am = p.added_mass;
+  const double rigid[6] = {mp.mass, mp.mass, mp.mass, mp.I_x, mp.I_y, mp.I_z};
+  const double added[6] = {am.X_udot, am.Y_vdot, am.Z_wdot, am.K_pdot, am.M_qdot, am.N_rdot};
+  if (std::abs(added[i]) <= 10 * rigid[i])
+    return "";
+  return "is " + config_number(added[i]) + ", more than 10 times the rigid-body entry (" +
+         config_number(rigid[i]) +
+         "): a slender hull's added mass is a fraction of its displaced water's mass";
+}
+
+std::string linear_damping_step(const VehicleParams& p, int i, const ValidationContext& c) {
+  // ODE's step is explicit in the hydrodynamic forces: a linear damping d on
+  // an inertia M_ii decays the velocity by a factor 1 − h·|d|/M_ii per step,
+  // which must stay in (0, 1] for the velocity not to reverse and grow.
+  const double m_ii = model::mass_matrix(p)(i, i);
+  const LinearDamping& d = p.linear_damping;
+  const double diag[6] = {d.X_u, d.Y_v, d.Z_w, d.K_p, d.M_q, d.N_r};
+  const double h = static_cast<double>(c.tick_period_ns) * 1e-9;
+  if (std::abs(diag[i]) * h < m_ii)
+    return "";
+  return "is " + config_number(diag[i]) +
+         " but must damp slower than the step can follow: |d|·h = " +
+         config_number(std::abs(diag[i]) * h) + " must be below M(" + std::to_string(i + 1) + "," +
+         std::to_string(i + 1) + ") = " + config_number(m_ii) + " (h = " + config_number(h) +
+         " s, the explicit step would reverse the velocity and diverge)";
+}
+
 }  // namespace vehicle_rules
 
 namespace {
@@ -103,10 +170,11 @@ void validate_vehicle_file(const VehicleParams& params, const ConfigOrigin& orig
   }
 }
 
-void validate_vehicle_params(const VehicleParams& params, const std::string& source_name) {
+void validate_vehicle_params(const VehicleParams& params, const std::string& source_name,
+                             const ValidationContext& context) {
   ConfigOrigin origin;
   origin.file = source_name;
-  validate_vehicle_file(params, origin, {});
+  validate_vehicle_file(params, origin, context);
 }
 
 VehicleParams parse_vehicle_yaml(std::string_view yaml, const std::string& source_name) {

@@ -3,8 +3,10 @@
 #include <ode/ode.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
+#include "lauv/model/ode_error.hpp"
 #include "lauv/model/random_stream.hpp"
 #include "lauv/model/rk4_integrator.hpp"
 #include "lauv/model/vehicle_file.hpp"
@@ -65,6 +67,7 @@ struct World::Ode {
   dGeomID seabed = nullptr;
 
   explicit Ode(const WorldConfig& c) {
+    install_ode_handlers();  // before any call: ODE's own would abort the process
     dInitODE2(0);
     dAllocateODEDataForThread(dAllocateMaskAll);
     dRandSetSeed(static_cast<unsigned long>(stream_seed(c.seed, "ode") & 0xFFFFFFFFUL));
@@ -142,7 +145,9 @@ VehicleId World::add_vehicle(const std::string& name, const VehicleParams& param
       !initial.nu.allFinite() || initial.attitude.norm() < 1e-9) {
     throw std::invalid_argument("world: initial state of '" + name + "' is not finite");
   }
-  validate_vehicle_params(params, "vehicle '" + name + "'");  // throws VehicleFileError
+  ValidationContext step;  // the linear damping is checked against this world's step
+  step.tick_period_ns = std::llround(config_.step * 1e9);
+  validate_vehicle_params(params, "vehicle '" + name + "'", step);  // throws VehicleFileError
   auto v = std::make_unique<Vehicle>(name, params, initial);
   v->state.attitude.normalize();
   if (ode_) {
@@ -152,7 +157,17 @@ VehicleId World::add_vehicle(const std::string& name, const VehicleParams& param
     dMassSetParameters(&m, rb.mass, 0, 0, 0, rb.inertia_cg(0, 0), rb.inertia_cg(1, 1),
                        rb.inertia_cg(2, 2), rb.inertia_cg(0, 1), rb.inertia_cg(0, 2),
                        rb.inertia_cg(1, 2));
-    dBodySetMass(v->body, &m);
+    // The validation above already asks for what ODE does (mass > 0, inertia
+    // positive definite); ODE's own check, with its own arithmetic, is the
+    // judge of what it will take, and an assertion it raises is an error here.
+    try {
+      if (!dMassCheck(&m))
+        throw OdeError(0, "ODE's dMassCheck refuses the mass and inertia about the CG");
+      dBodySetMass(v->body, &m);
+    } catch (const OdeError& e) {
+      dBodyDestroy(v->body);
+      throw std::invalid_argument("world: vehicle '" + name + "': " + e.what());
+    }
     dBodySetGyroscopicMode(v->body, 0);  // ω × Iω is in the model (ode_coupling.hpp)
     dBodySetAutoDisableFlag(v->body, 0);
     const CgState cg = cg_state_of(rb, v->state);
@@ -294,11 +309,23 @@ bool World::step_ode(VehicleId& failing) {
       b.attitude[k] = q[k];
   }
   const int contacts_before = last_contacts_;
-  collide();
-  dWorldStep(ode_->world, config_.step);
+  // The thread's count (ode_error.hpp), not this world's member of that name.
+  const std::uint64_t messages_before = lauv::model::ode_message_count();
+  failing = -1;
+  try {
+    collide();
+    dWorldStep(ode_->world, config_.step);
+  } catch (const OdeError& e) {
+    ode_error_ = e.what();  // allocates, once: the world stops here
+    failing = 0;            // ODE does not say which body
+  }
   if (ode_->contacts)
     dJointGroupEmpty(ode_->contacts);
-  failing = -1;
+  if (lauv::model::ode_message_count() != messages_before) {
+    ode_messages_ += lauv::model::ode_message_count() - messages_before;
+    std::snprintf(last_ode_message_.data(), last_ode_message_.size(), "%s",
+                  lauv::model::last_ode_message());
+  }
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     Vehicle& v = *vehicles_[i];
     CgState cg;

@@ -11,3 +11,4 @@ lauv_add_test(model_analysis_vertical_linearisation_test SOURCES analysis_vertic
 lauv_add_test(model_analysis_pitch_loop_test SOURCES analysis_pitch_loop_test.cpp LIBS lauv::model)
 lauv_add_test(model_trim_steady_state_test SOURCES trim_steady_state_test.cpp LIBS lauv::model)
 lauv_add_test(model_seawater_test SOURCES seawater_test.cpp LIBS lauv::model)
+lauv_add_test(model_ode_error_test SOURCES ode_error_test.cpp LIBS lauv::model)

@@ -363,6 +363,36 @@ TEST_F(VehicleFileTest, OtherImpossibleValues) {
   }
 }
 
+TEST_F(VehicleFileTest, NumbersNoVehicleOfThisKindHasAreRefused) {
+  // Each is finite and of the right sign, but no LAUV-class vehicle has it,
+  // or the fixed step could not integrate it.
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* key;
+    const char* fragment;
+  };
+  const Case cases[] = {
+      {"water_density: 1000.0", "water_density: 1500", "water_density", "[900, 1100] kg/m³"},
+      {"gravity: 9.81", "gravity: 3.71", "gravity", "9.78 (equator)"},
+      {"  mass: 18.0 ", "  mass: 18000.0 ", "mass.mass", "[0.1, 10000] kg"},
+      {"buoyancy: 177.58", "buoyancy: 400", "mass.buoyancy", "times the weight"},
+      {"X_udot: -1.0", "X_udot: -200.0", "added_mass.X_udot", "more than 10 times"},
+      {"X_u: -2.4 ", "X_u: -2000.0 ", "damping.linear.X_u", "damp slower than the step"},
+      {"max_rpm: 2500.0", "max_rpm: 200000", "thruster.max_rpm", "a propeller's speed"},
+      {"time_constant: 0.15", "time_constant: 1000", "thruster.time_constant", "rpm lag"},
+      {"length: 1.08", "length: 40", "hull.length", "[0.1, 30] m"},
+      {"diameter: 0.15", "diameter: 2", "hull.diameter", "no wider than the hull is long"},
+      {"I_z: 2.1", "I_z: 50", "mass.I_z", "m·L²"},
+      {"Z_w: -23.0", "Z_w: -1e-310", "damping.linear.Z_w", "normal floating-point number"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::string text = replace_once(good_, c.from, c.to);
+    expect_error(error_of(text), line_of(text, c.to), c.key, c.fragment);
+  }
+}
+
 TEST_F(VehicleFileTest, ValidateInMemoryReportsLineZero) {
   VehicleParams p = load_vehicle_file(kShipped);
   p.mass.I_y = 0.0;

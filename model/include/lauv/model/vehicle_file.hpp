@@ -36,8 +36,12 @@ VehicleParams parse_vehicle_yaml(std::string_view yaml, const std::string& sourc
 /// VehicleFileError with line 0 and the offending key (the file's dotted key).
 /// The checks are the declaration's below: every number finite; the ranges;
 /// W = m·g; M = M_RB + M_A and the rigid body's inertia about the CG positive
-/// definite; M_uuδs = −x_fin·Z_uuδs and N_uuδr = x_fin·Y_uuδr.
-void validate_vehicle_params(const VehicleParams& params, const std::string& source_name);
+/// definite; M_uuδs = −x_fin·Z_uuδs and N_uuδr = x_fin·Y_uuδr; and the
+/// ranges of a vehicle of the LAUV's kind that the model and ODE can
+/// integrate (vehicle_rules below). `context` holds the step the linear
+/// damping is checked against.
+void validate_vehicle_params(const VehicleParams& params, const std::string& source_name,
+                             const ValidationContext& context = {});
 
 /// As a nested file of another configuration (the daemon's vehicles).
 VehicleParams read_vehicle_file(const std::filesystem::path& path, ConfigOrigin& origin);
@@ -52,6 +56,14 @@ std::string mass_diagonal(const VehicleParams& p, int i);  // M(i,i) of M_RB + M
 std::string mass_matrix(const VehicleParams& p);           // M positive definite
 std::string inertia_at_cg(const VehicleParams& p);         // what ODE integrates
 std::string fin_moment(double moment, double expected, const char* formula);
+// What a vehicle of the LAUV's kind can be, and what the fixed step can follow.
+std::string within(double v, double lo, double hi, const char* unit, const char* why);
+std::string buoyancy_ratio(const VehicleParams& p);           // B/W in [0.5, 2]
+std::string inertia(const VehicleParams& p, double value);    // in [1e-6, 1]·m·L²
+std::string cg_offset(const VehicleParams& p);                // |r_g| <= L/2
+std::string added_mass_scale(const VehicleParams& p, int i);  // |added| <= 10 × rigid
+std::string linear_damping_step(const VehicleParams& p, int i,
+                                const ValidationContext& c);  // |d|·h < M(i,i)
 }  // namespace vehicle_rules
 
 // ---------------------------------------------------------------------------
@@ -198,13 +210,28 @@ void serialize(A& a, VehicleParams& p) {
   a.field("water_density", p.water_density,
           {.unit = "kg/m³", .range = above(0), .required = true, .doc = "ρ"});
   a.field("gravity", p.gravity, {.unit = "m/s²", .range = above(0), .required = true, .doc = "g"});
+  a.rule("water_density", [&](const auto&) {
+    return vehicle_rules::within(p.water_density, 900, 1100, "kg/m³",
+                                 "fresh water is 1000, sea water 1020 to 1030");
+  });
+  a.rule("gravity", [&](const auto&) {
+    return vehicle_rules::within(p.gravity, 9.7, 9.9, "m/s²",
+                                 "at the Earth's surface it is 9.78 (equator) to 9.83 (poles)");
+  });
   a.section("mass", p.mass, {.required = true});
+  a.rule("mass.mass", [&](const auto&) {
+    return vehicle_rules::within(p.mass.mass, 0.1, 1e4, "kg",
+                                 "from a hand-sized glider to a large work-class AUV");
+  });
   a.rule("mass.weight", [&](const auto&) { return vehicle_rules::weight(p); });
+  a.rule("mass.buoyancy", [&](const auto&) { return vehicle_rules::buoyancy_ratio(p); });
   a.section("added_mass", p.added_mass, {.required = true});
   const char* diagonal[] = {"added_mass.X_udot", "added_mass.Y_vdot", "added_mass.Z_wdot",
                             "added_mass.K_pdot", "added_mass.M_qdot", "added_mass.N_rdot"};
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < 6; ++i) {
+    a.rule(diagonal[i], [&p, i](const auto&) { return vehicle_rules::added_mass_scale(p, i); });
     a.rule(diagonal[i], [&p, i](const auto&) { return vehicle_rules::mass_diagonal(p, i); });
+  }
   a.rule("mass.r_g", [&](const auto&) { return vehicle_rules::mass_matrix(p); });
   a.rule("mass.r_g", [&](const auto&) { return vehicle_rules::inertia_at_cg(p); });
   a.group("damping",
@@ -213,10 +240,48 @@ void serialize(A& a, VehicleParams& p) {
             d.section("quadratic", p.quadratic_damping, {.required = true});
           },
           {.required = true});
+  const char* linear[] = {"damping.linear.X_u", "damping.linear.Y_v", "damping.linear.Z_w",
+                          "damping.linear.K_p", "damping.linear.M_q", "damping.linear.N_r"};
+  for (int i = 0; i < 6; ++i) {
+    a.rule(linear[i],
+           [&p, i](const auto& c) { return vehicle_rules::linear_damping_step(p, i, c); });
+  }
   a.section("lift", p.lift, {.required = true});
   a.section("fins", p.fins, {.required = true});
+  a.rule("fins.max_rate_deg_s", [&](const auto&) {
+    return vehicle_rules::within(p.fins.max_rate / kDegree, 0, 1e4, "deg/s", "a servo's rate");
+  });
   a.section("thruster", p.thruster, {.required = true});
+  a.rule("thruster.max_rpm", [&](const auto&) {
+    return vehicle_rules::within(p.thruster.max_rpm, 0, 1e5, "rpm", "a propeller's speed");
+  });
+  a.rule("thruster.max_thrust", [&](const auto&) {
+    return vehicle_rules::within(p.thruster.max_thrust, 0, 10 * p.mass.weight, "N",
+                                 "at most ten times the vehicle's weight");
+  });
+  a.rule("thruster.time_constant", [&](const auto&) {
+    return vehicle_rules::within(p.thruster.time_constant, 0, 100, "s", "a motor's rpm lag");
+  });
   a.section("hull", p.hull, {.required = true});
+  // The rules that scale with the hull, once its own numbers are known good.
+  a.rule("hull.length", [&](const auto&) {
+    return vehicle_rules::within(p.hull.length, 0.1, 30, "m", "a torpedo-shaped AUV");
+  });
+  a.rule("hull.diameter", [&](const auto&) {
+    return vehicle_rules::within(p.hull.diameter, 0.01, p.hull.length, "m",
+                                 "at least 1 cm and no wider than the hull is long");
+  });
+  a.rule("mass.I_x", [&](const auto&) { return vehicle_rules::inertia(p, p.mass.I_x); });
+  a.rule("mass.I_y", [&](const auto&) { return vehicle_rules::inertia(p, p.mass.I_y); });
+  a.rule("mass.I_z", [&](const auto&) { return vehicle_rules::inertia(p, p.mass.I_z); });
+  a.rule("mass.r_g", [&](const auto&) { return vehicle_rules::cg_offset(p); });
+  a.rule("fins.x_fin", [&](const auto&) {
+    return vehicle_rules::within(p.fins.x_fin, -p.hull.length, p.hull.length, "m",
+                                 "the fins are on the hull, within ±L of the CB");
+  });
+  a.rule("fins.r_fin", [&](const auto&) {
+    return vehicle_rules::within(p.fins.r_fin, 0, p.hull.length, "m", "within L of the axis");
+  });
 }
 
 }  // namespace lauv::model

@@ -10,6 +10,7 @@
 // commands give the same bits.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -51,6 +52,8 @@ class World {
 
   /// Adds a vehicle (before the first step; throws std::logic_error after).
   /// `params` must be valid (validate_vehicle_params); `initial` is at the CB.
+  /// Throws std::invalid_argument if the state is not finite or if ODE
+  /// refuses the rigid body (its dMassCheck, or an assertion it raises).
   VehicleId add_vehicle(const std::string& name, const VehicleParams& params,
                         const VehicleState& initial);
 
@@ -71,7 +74,8 @@ class World {
   /// current advanced and tick() counted. Without vehicle collisions, each
   /// vehicle's step gives the bits it would give in a world of its own.
   ///
-  /// Otherwise (a state the model cannot carry, e.g. an absurd speed) nothing
+  /// Otherwise (a state the model cannot carry, e.g. an absurd speed, or an
+  /// error or assertion ODE raised in dWorldStep: ode_error()) nothing
   /// is committed: every vehicle's state(), actuator_state(), command() and
   /// last_acceleration(), the environment's current, tick() and
   /// last_contact_count() are bit for bit what they were before the call, and
@@ -84,6 +88,14 @@ class World {
   void step();
   bool failed() const { return failed_vehicle_ >= 0; }
   VehicleId failed_vehicle() const { return failed_vehicle_; }
+  /// Why ODE refused the failing step, if it raised an error or an assertion
+  /// in dWorldStep (ode_error.hpp; failed_vehicle() is then 0, as ODE does
+  /// not say which body); empty otherwise.
+  const std::string& ode_error() const { return ode_error_; }
+  /// ODE's messages (warnings it continues after) raised in this world's
+  /// steps, and the last one ("" if none).
+  std::uint64_t ode_message_count() const { return ode_messages_; }
+  const char* last_ode_message() const { return last_ode_message_.data(); }
 
   std::int64_t tick() const { return tick_; }
   double time() const { return static_cast<double>(tick_) * config_.step; }
@@ -123,6 +135,9 @@ class World {
   std::int64_t tick_ = 0;
   int last_contacts_ = 0;
   VehicleId failed_vehicle_ = -1;
+  std::string ode_error_;
+  std::uint64_t ode_messages_ = 0;
+  std::array<char, 256> last_ode_message_{};  // copied, not allocated, on the loop thread
 };
 
 }  // namespace lauv::model
