@@ -1,5 +1,8 @@
 #include "lauv/model/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -20,6 +23,72 @@ std::string format_error(const std::string& file, int line, const std::string& k
   if (!key.empty())
     out += key + ": ";
   return out + problem;
+}
+
+// yaml-cpp 0.7 (Debian 12's) loops for ever, allocating as it goes, in
+// YAML::LoadAll on some malformed input, a file of only "," for one
+// (jbeder/yaml-cpp#1040; fixed upstream by #1319, after 0.8): its parser
+// reports a null document without consuming the token it stopped at, and
+// LoadAll asks again. So the documents are counted here with yaml-cpp's own
+// parser, stopping at a document that is a lone null (as upstream's fix
+// does), and the first one is loaded with YAML::Load, which reads one.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override {
+    lone_null = events == 0;
+    seen(m);
+  }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { seen(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    seen(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    seen(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    seen(m);
+  }
+  void OnMapEnd() override {}
+
+  int events = 0;
+  bool lone_null = false;
+  YAML::Mark first = YAML::Mark::null_mark();
+
+ private:
+  void seen(const YAML::Mark& m) {
+    if (events++ == 0)
+      first = m;
+    else
+      lone_null = false;
+  }
+};
+
+struct DocumentCount {
+  int count = 0;  // 0, 1, or 2 for "more than one"
+  YAML::Mark second_at = YAML::Mark::null_mark();
+};
+
+DocumentCount count_documents(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCount d;
+  while (d.count < 2) {
+    DocumentCounter c;
+    if (!parser.HandleNextDocument(c))
+      break;
+    ++d.count;
+    if (d.count == 2)
+      d.second_at = c.first;
+    if (c.lone_null)
+      break;  // asked again, yaml-cpp 0.7 could return this document for ever
+  }
+  return d;
 }
 
 int line_of(const YAML::Node& node) {
@@ -107,16 +176,20 @@ YamlSection YamlSection::parse(std::string_view text, const std::string& source,
                                const KeyList& keys) {
   auto file = std::make_shared<File>();
   file->source = source;
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  DocumentCount docs;
   try {
-    docs = YAML::LoadAll(std::string(text));
+    const std::string copy(text);
+    docs = count_documents(copy);
+    if (docs.count == 1)
+      root = YAML::Load(copy);
   } catch (const YAML::Exception& e) {
     const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
     const std::string column =
         e.mark.is_null() ? "" : " (column " + std::to_string(e.mark.column + 1) + ")";
     throw ConfigFileError(source, line, "", "malformed YAML: " + e.msg + column);
   }
-  if (docs.empty()) {
+  if (docs.count == 0) {
     std::vector<const char*> required;
     for (const KeySpec& k : keys)
       if (k.required)
@@ -124,11 +197,11 @@ YamlSection YamlSection::parse(std::string_view text, const std::string& source,
     throw ConfigFileError(source, 0, "",
                           "the file is empty; expected a mapping of keys (" + list(required) + ")");
   }
-  if (docs.size() > 1) {
-    throw ConfigFileError(source, line_of(docs[1]), "",
-                          "expected one YAML document, got " + std::to_string(docs.size()));
+  if (docs.count > 1) {
+    throw ConfigFileError(source, docs.second_at.is_null() ? 0 : docs.second_at.line + 1, "",
+                          "expected one YAML document, got more");
   }
-  return YamlSection(std::move(file), docs[0], "", 1, keys);
+  return YamlSection(std::move(file), root, "", 1, keys);
 }
 
 YamlSection::YamlSection(std::shared_ptr<File> file, const YAML::Node& node, std::string path,

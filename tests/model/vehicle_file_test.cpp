@@ -229,6 +229,23 @@ TEST_F(VehicleFileTest, MalformedYaml) {
       << e.what();
 }
 
+TEST_F(VehicleFileTest, InputOnWhichYamlCppLoopsForEverIsAnErrorAtOnce) {
+  // yaml-cpp 0.7's LoadAll never returns on these, allocating until the OOM
+  // killer comes (found by tests/fuzz; jbeder/yaml-cpp#1040).
+  for (const char* text : {",", ",?[*", "a: 1\n,\n"}) {
+    SCOPED_TRACE(text);
+    const VehicleFileError e = error_of(text);
+    EXPECT_NE(std::string(e.what()), "") << e.what();
+  }
+}
+
+TEST_F(VehicleFileTest, TwoDocumentsAreRefusedAtTheSecond) {
+  const VehicleFileError e = error_of(good_ + "---\nname: LAUV\n");
+  EXPECT_EQ(e.line(), line_of(good_ + "---\nname: LAUV\n", "---") + 1);
+  EXPECT_NE(std::string(e.what()).find("expected one YAML document"), std::string::npos)
+      << e.what();
+}
+
 TEST_F(VehicleFileTest, EmptyFile) {
   const VehicleFileError e = error_of("# nothing but a comment\n");
   EXPECT_EQ(e.line(), 0);
