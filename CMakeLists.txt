@@ -10,7 +10,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(LAUV_WERROR "Treat compiler warnings as errors" OFF)
 option(LAUV_BUILD_TESTS "Build the unit and integration tests" ON)
 option(LAUV_BUILD_BENCH "Build the Google Benchmark programs" ON)
-set(LAUV_SANITIZER "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
+set(LAUV_SANITIZER "" CACHE STRING
+  "Sanitizer build: '', 'address' (ASan+UBSan), 'thread' (TSan) or 'fuzzer' (libFuzzer, clang)")
 
 include(GNUInstallDirs)
 include(cmake/lauv_build_flags.cmake)

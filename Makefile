@@ -1,14 +1,15 @@
 # The README's two commands, and the steps they are made of.
 #   make run    build (release) and run the main job
 #   make test   install what is missing, build from scratch, run every test,
-#               then the same tests under ASan+UBSan, and the concurrency tests under TSan
+#               then the same tests under ASan+UBSan, the concurrency tests under
+#               TSan, and a short run of every fuzz target
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
 
 CMAKE ?= cmake
 CTEST ?= ctest
 
-.PHONY: deps build run test test-release test-system test-asan test-tsan test-arm64 package package-amd64 package-arm64 bench format format-check clean
+.PHONY: deps build run test test-release test-system test-asan test-tsan test-fuzz fuzz test-arm64 package package-amd64 package-arm64 bench format format-check clean
 
 deps:
 	@scripts/install-deps
@@ -51,7 +52,18 @@ test-tsan: build-tsan
 test-system: build-release
 	$(CTEST) --preset system
 
-test: test-release test-system test-asan test-tsan
+# The libFuzzer targets (tests/fuzz, docs/reliability.md): a short run of each
+# in make test; make fuzz runs FUZZ_RUNS executions of each (10^6 by default)
+# and prints executions, coverage and findings per target.
+FUZZ_RUNS ?= 1000000
+
+test-fuzz: build-fuzz
+	scripts/run-fuzzers --runs 10000
+
+fuzz: build-fuzz
+	scripts/run-fuzzers --runs $(FUZZ_RUNS)
+
+test: test-release test-system test-asan test-tsan test-fuzz
 
 # The aarch64 cross build (Debian's cross toolchain and arm64 libraries) with
 # its unit tests run under qemu-user; installs what is missing first

@@ -26,6 +26,17 @@ if(LAUV_SANITIZER STREQUAL "address")
 elseif(LAUV_SANITIZER STREQUAL "thread")
   target_compile_options(lauv_build_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(lauv_build_flags INTERFACE -fsanitize=thread)
+elseif(LAUV_SANITIZER STREQUAL "fuzzer")
+  # libFuzzer's coverage instrumentation on every library, with ASan+UBSan;
+  # only the fuzz targets link libFuzzer itself (tests/fuzz). Needs clang.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LAUV_SANITIZER=fuzzer needs clang (the fuzz preset sets it)")
+  endif()
+  target_compile_options(lauv_build_flags INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  target_link_options(lauv_build_flags INTERFACE -fsanitize=address,undefined)
 elseif(NOT LAUV_SANITIZER STREQUAL "")
-  message(FATAL_ERROR "LAUV_SANITIZER must be '', 'address' or 'thread', not '${LAUV_SANITIZER}'")
+  message(FATAL_ERROR
+    "LAUV_SANITIZER must be '', 'address', 'thread' or 'fuzzer', not '${LAUV_SANITIZER}'")
 endif()

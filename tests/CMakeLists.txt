@@ -38,3 +38,4 @@ add_subdirectory(foxglove)
 add_subdirectory(ros2)     # the ROS 2 topics, judged by ROS 2 serialisation from npm
 add_subdirectory(docs)     # the key tables of docs/ against the declarations
 add_subdirectory(scripts)  # the figure scripts
+add_subdirectory(fuzz)     # the fuzz targets, and the replay of their seeds and regressions

@@ -42,6 +42,8 @@ class Simulation {
  public:
   /// Builds the world from the configuration. `scenario` must outlive this.
   Simulation(const DaemonConfig& config, const Scenario& scenario);
+  /// A temporary scenario would not outlive it (a fuzz harness did this).
+  Simulation(const DaemonConfig& config, Scenario&& scenario) = delete;
 
   /// Advances one tick; `external` commands (checked by the actuator drivers'
   /// command check) are applied in step 1 after the scenario's: they arrived
