@@ -158,6 +158,25 @@ std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
   return std::make_unique<recording::DdsRecorder>(p, topics, path, o);
 }
 
+/// The world and its drivers, or null with the exit code and why: a world
+/// that refuses the configuration (ODE included) is a configuration error.
+std::unique_ptr<Simulation> build_simulation(const DaemonConfig& config, const Scenario& scenario,
+                                             int& exit_code, std::string& why) {
+  try {
+    return std::make_unique<Simulation>(config, scenario);
+  } catch (const std::invalid_argument& e) {
+    exit_code = kExitConfig;
+    why = std::string("invalid configuration: the world cannot be built: ") + e.what();
+  } catch (const model::ConfigFileError& e) {
+    exit_code = kExitConfig;
+    why = std::string("invalid configuration: the world cannot be built: ") + e.what();
+  } catch (const std::exception& e) {  // e.g. out of memory: not the configuration's fault
+    exit_code = kExitFailed;
+    why = std::string("cannot build the world: ") + e.what();
+  }
+  return nullptr;
+}
+
 /// Builds what the run needs: nullopt when everything is there, else the exit
 /// code of the first thing that cannot be had (the reason logged).
 std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Scenario& scenario,
@@ -172,11 +191,12 @@ std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Sc
       return kExitCantCreate;
     }
   }
-  try {
-    r.sim = std::make_unique<Simulation>(config, scenario);
-  } catch (const std::exception& e) {
-    spdlog::error("cannot start: the world cannot be built: {}", e.what());
-    return kExitConfig;
+  std::string why;
+  int code = kExitOk;
+  r.sim = build_simulation(config, scenario, code, why);
+  if (!r.sim) {
+    spdlog::error("cannot start: {}", why);
+    return code;
   }
   if (!options.trace.empty()) {
     try {
@@ -379,12 +399,11 @@ int run_daemon(const DaemonOptions& options) {
   if (options.check_config) {
     // The world is built too (ODE's bodies, the drivers): what this calls OK
     // is what the daemon would run, not only what the readers accept.
-    try {
-      const Simulation world(config, scenario);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "lauvsimd: invalid configuration: the world cannot be built: %s\n",
-                   e.what());
-      return kExitConfig;
+    std::string why;
+    int code = kExitOk;
+    if (!build_simulation(config, scenario, code, why)) {
+      std::fprintf(stderr, "lauvsimd: %s\n", why.c_str());
+      return code;
     }
     print_config_ok(config, scenario);
     return kExitOk;

@@ -65,6 +65,10 @@ void ConfigValidator::number(const char* key, double written, const Field& f) {
 
 void ConfigValidator::number_field(const char* key, double v, const Field& f) {
   number(key, f.reciprocal ? 1.0 / v : v / f.scale, f);
+  // The written number may be normal and the stored one (× scale) not.
+  if (std::fpclassify(v) == FP_SUBNORMAL)
+    fail(key, "is too small: stored as " + config_number(v) +
+                  ", a subnormal floating-point number; use zero or a larger value");
   if (f.whole_ticks) {
     const platform::TickRate r =
         platform::tick_rate(v, platform::Duration{context_.tick_period_ns});

@@ -83,11 +83,14 @@ struct World::Ode {
     }
   }
   ~Ode() {
-    if (contacts)
-      dJointGroupDestroy(contacts);
-    if (space)
-      dSpaceDestroy(space);  // destroys the geoms in it
-    dWorldDestroy(world);
+    try {  // as in ~World: ODE may assert after an error it raised
+      if (contacts)
+        dJointGroupDestroy(contacts);
+      if (space)
+        dSpaceDestroy(space);  // destroys the geoms in it
+      dWorldDestroy(world);
+    } catch (const OdeError&) {
+    }
     dCloseODE();
   }
 };
@@ -131,9 +134,15 @@ World::World(const WorldConfig& config)
 }
 
 World::~World() {
-  for (auto& v : vehicles_) {
-    if (v->body)
-      dBodyDestroy(v->body);
+  // After an ODE error unwound out of a call, ODE's own bookkeeping may be
+  // left half-done and its teardown assert: caught here, a destructor must
+  // not throw (that would be std::terminate, the abort this avoids).
+  try {
+    for (auto& v : vehicles_) {
+      if (v->body)
+        dBodyDestroy(v->body);
+    }
+  } catch (const OdeError&) {
   }
 }
 
@@ -151,45 +160,56 @@ VehicleId World::add_vehicle(const std::string& name, const VehicleParams& param
   auto v = std::make_unique<Vehicle>(name, params, initial);
   v->state.attitude.normalize();
   if (ode_) {
-    const RigidBodyAtCg& rb = v->rigid_body;
-    v->body = dBodyCreate(ode_->world);
-    dMass m;
-    dMassSetParameters(&m, rb.mass, 0, 0, 0, rb.inertia_cg(0, 0), rb.inertia_cg(1, 1),
-                       rb.inertia_cg(2, 2), rb.inertia_cg(0, 1), rb.inertia_cg(0, 2),
-                       rb.inertia_cg(1, 2));
-    // The validation above already asks for what ODE does (mass > 0, inertia
-    // positive definite); ODE's own check, with its own arithmetic, is the
-    // judge of what it will take, and an assertion it raises is an error here.
     try {
-      if (!dMassCheck(&m))
-        throw OdeError(0, "ODE's dMassCheck refuses the mass and inertia about the CG");
-      dBodySetMass(v->body, &m);
+      add_body(*v, params);
     } catch (const OdeError& e) {
-      dBodyDestroy(v->body);
+      try {  // ODE may assert again, tearing down what it refused
+        if (v->hull)
+          dGeomDestroy(v->hull);
+        if (v->body)
+          dBodyDestroy(v->body);
+      } catch (const OdeError&) {
+      }
       throw std::invalid_argument("world: vehicle '" + name + "': " + e.what());
-    }
-    dBodySetGyroscopicMode(v->body, 0);  // ω × Iω is in the model (ode_coupling.hpp)
-    dBodySetAutoDisableFlag(v->body, 0);
-    const CgState cg = cg_state_of(rb, v->state);
-    dBodySetPosition(v->body, cg.position.x(), cg.position.y(), cg.position.z());
-    const dQuaternion q = {cg.attitude.w(), cg.attitude.x(), cg.attitude.y(), cg.attitude.z()};
-    dBodySetQuaternion(v->body, q);
-    dBodySetLinearVel(v->body, cg.velocity_world.x(), cg.velocity_world.y(), cg.velocity_world.z());
-    dBodySetAngularVel(v->body, cg.omega_world.x(), cg.omega_world.y(), cg.omega_world.z());
-    if (ode_->space) {
-      // The hull: a capsule of the vehicle's length and diameter along body x,
-      // centred on the CB (the body origin is the CG, r_g away).
-      const double radius = params.hull.diameter / 2;
-      v->hull = dCreateCapsule(ode_->space, radius, std::max(params.hull.length - 2 * radius, 0.0));
-      dGeomSetBody(v->hull, v->body);
-      dMatrix3 along_x;
-      dRFromAxisAndAngle(along_x, 0, 1, 0, M_PI / 2);  // capsule axis z → body x
-      dGeomSetOffsetRotation(v->hull, along_x);
-      dGeomSetOffsetPosition(v->hull, -rb.r_g.x(), -rb.r_g.y(), -rb.r_g.z());
     }
   }
   vehicles_.push_back(std::move(v));
   return static_cast<VehicleId>(vehicles_.size() - 1);
+}
+
+void World::add_body(Vehicle& vehicle, const VehicleParams& params) {
+  Vehicle* v = &vehicle;
+  const RigidBodyAtCg& rb = v->rigid_body;
+  v->body = dBodyCreate(ode_->world);
+  dMass m;
+  dMassSetParameters(&m, rb.mass, 0, 0, 0, rb.inertia_cg(0, 0), rb.inertia_cg(1, 1),
+                     rb.inertia_cg(2, 2), rb.inertia_cg(0, 1), rb.inertia_cg(0, 2),
+                     rb.inertia_cg(1, 2));
+  // The validation above already asks for what ODE does (mass > 0, inertia
+  // positive definite); ODE's own check, with its own arithmetic, is the
+  // judge of what it will take, and an assertion it raises is an error here.
+  if (!dMassCheck(&m))
+    throw OdeError(0, "ODE's dMassCheck refuses the mass and inertia about the CG");
+  dBodySetMass(v->body, &m);
+  dBodySetGyroscopicMode(v->body, 0);  // ω × Iω is in the model (ode_coupling.hpp)
+  dBodySetAutoDisableFlag(v->body, 0);
+  const CgState cg = cg_state_of(rb, v->state);
+  dBodySetPosition(v->body, cg.position.x(), cg.position.y(), cg.position.z());
+  const dQuaternion q = {cg.attitude.w(), cg.attitude.x(), cg.attitude.y(), cg.attitude.z()};
+  dBodySetQuaternion(v->body, q);
+  dBodySetLinearVel(v->body, cg.velocity_world.x(), cg.velocity_world.y(), cg.velocity_world.z());
+  dBodySetAngularVel(v->body, cg.omega_world.x(), cg.omega_world.y(), cg.omega_world.z());
+  if (ode_->space) {
+    // The hull: a capsule of the vehicle's length and diameter along body x,
+    // centred on the CB (the body origin is the CG, r_g away).
+    const double radius = params.hull.diameter / 2;
+    v->hull = dCreateCapsule(ode_->space, radius, std::max(params.hull.length - 2 * radius, 0.0));
+    dGeomSetBody(v->hull, v->body);
+    dMatrix3 along_x;
+    dRFromAxisAndAngle(along_x, 0, 1, 0, M_PI / 2);  // capsule axis z → body x
+    dGeomSetOffsetRotation(v->hull, along_x);
+    dGeomSetOffsetPosition(v->hull, -rb.r_g.x(), -rb.r_g.y(), -rb.r_g.z());
+  }
 }
 
 World::Vehicle& World::vehicle(VehicleId id) {
@@ -241,6 +261,21 @@ void World::near_callback(void* data, void* geom_a, void* geom_b) {
     return;
   if (a_vehicle != b_vehicle && !self->config_.seabed_collision)
     return;
+  if (!self->collision_error_.empty())
+    return;
+  // An ODE error must not unwind through dSpaceCollide, which would stay
+  // locked (and assert at every later change of a geom, teardown included):
+  // it is kept and thrown once dSpaceCollide has returned.
+  try {
+    self->collide_pair(a, b);
+  } catch (const OdeError& e) {
+    self->collision_error_ = e.what();
+  }
+}
+
+void World::collide_pair(void* geom_a, void* geom_b) {
+  auto a = static_cast<dGeomID>(geom_a);
+  auto b = static_cast<dGeomID>(geom_b);
   dContactGeom geoms[kMaxContactsPerPair];
   const int n = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
   for (int i = 0; i < n; ++i) {
@@ -250,10 +285,10 @@ void World::near_callback(void* data, void* geom_a, void* geom_b) {
     contact.surface.bounce = 0.1;
     contact.surface.bounce_vel = 0.05;
     contact.geom = geoms[i];
-    dJointID j = dJointCreateContact(self->ode_->world, self->ode_->contacts, &contact);
+    dJointID j = dJointCreateContact(ode_->world, ode_->contacts, &contact);
     dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
   }
-  self->last_contacts_ += n;
+  last_contacts_ += n;
 }
 
 void World::collide() {
@@ -261,6 +296,8 @@ void World::collide() {
   if (!ode_ || !ode_->space)
     return;
   dSpaceCollide(ode_->space, this, [](void* d, dGeomID a, dGeomID b) { near_callback(d, a, b); });
+  if (!collision_error_.empty())
+    throw OdeError(0, collision_error_);
 }
 
 bool World::prepare(Vehicle& v, const Vector3& current) const {

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 #include "fuzz_check.hpp"
@@ -97,11 +98,12 @@ bool from_wire(const ddsi_sertype* type, const std::uint8_t* data, std::size_t s
   return ok;
 }
 
-void check_accepted(const drivers::CheckedCommand& c) {
+template <class Msg>
+void check_accepted(const Msg& m, const drivers::CheckedCommand& c) {
   if (c.rejection != drivers::Rejection::kNone)
     return;
   const drivers::ActuatorCommandEvent& e = c.event;
-  FUZZ_CHECK(e.vehicle == 0);
+  FUZZ_CHECK(std::strncmp(m.header.vehicle, "lauv_1", sizeof m.header.vehicle) == 0);
   FUZZ_CHECK(e.sim_time_ns >= 0);
   if (e.has_thruster)
     FUZZ_CHECK(std::isfinite(e.thruster) && std::abs(e.thruster) <= 1.0);
@@ -128,11 +130,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (data[0] % 2 == 0) {
     lauv_msg_ThrusterCommand m{};
     if (from_wire(t.thruster, data + 1, size - 1, m))
-      check_accepted(drivers::check_command(m, "lauv_1", 0, limits));
+      check_accepted(m, drivers::check_command(m, "lauv_1", 0, limits));
   } else {
     lauv_msg_FinCommand m{};
     if (from_wire(t.fins, data + 1, size - 1, m))
-      check_accepted(drivers::check_command(m, "lauv_1", 0, limits));
+      check_accepted(m, drivers::check_command(m, "lauv_1", 0, limits));
   }
   return 0;
 }

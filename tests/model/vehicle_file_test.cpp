@@ -402,6 +402,11 @@ TEST_F(VehicleFileTest, NumbersNoVehicleOfThisKindHasAreRefused) {
       {"diameter: 0.15", "diameter: 2", "hull.diameter", "no wider than the hull is long"},
       {"I_z: 2.1", "I_z: 50", "mass.I_z", "m·L²"},
       {"Z_w: -23.0", "Z_w: -1e-310", "damping.linear.Z_w", "normal floating-point number"},
+      // Found by tests/fuzz (world): 5 m of roll moment per newton spun the
+      // 0.04 kg·m² hull past what the fixed step can follow.
+      {"K_prop: -0.06", "K_prop: -5.06", "thruster.K_prop", "Q/T = D·K_Q/K_T"},
+      // Written normal, stored (in rad) subnormal.
+      {"max_angle_deg: 25.0", "max_angle_deg: 1e-307", "fins.max_angle_deg", "subnormal"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.to);

@@ -282,6 +282,11 @@ void serialize(A& a, VehicleParams& p) {
   a.rule("fins.r_fin", [&](const auto&) {
     return vehicle_rules::within(p.fins.r_fin, 0, p.hull.length, "m", "within L of the axis");
   });
+  a.rule("thruster.K_prop", [&](const auto&) {
+    return vehicle_rules::within(p.thruster.K_prop, -p.hull.diameter, p.hull.diameter, "m",
+                                 "the propeller's torque per newton of thrust, Q/T = D·K_Q/K_T, "
+                                 "is a fraction of its diameter, no larger than the hull's");
+  });
 }
 
 }  // namespace lauv::model

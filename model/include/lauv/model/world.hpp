@@ -117,7 +117,10 @@ class World {
   struct Vehicle;
   struct Ode;
   static void near_callback(void* data, void* geom_a, void* geom_b);
+  void collide_pair(void* geom_a, void* geom_b);  // dGeomIDs: ODE stays out of this header
   void collide();
+  /// ODE's body (and hull geom) of a vehicle being added; throws OdeError.
+  void add_body(Vehicle& vehicle, const VehicleParams& params);
   /// Computes `v.next` from its committed state; false if any of it is not
   /// finite (or, for ODE, a rotation ODE cannot take). Changes nothing else.
   bool prepare(Vehicle& v, const Vector3& current) const;
@@ -136,6 +139,7 @@ class World {
   int last_contacts_ = 0;
   VehicleId failed_vehicle_ = -1;
   std::string ode_error_;
+  std::string collision_error_;  // an ODE error raised inside dSpaceCollide's callback
   std::uint64_t ode_messages_ = 0;
   std::array<char, 256> last_ode_message_{};  // copied, not allocated, on the loop thread
 };
