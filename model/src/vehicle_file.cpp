@@ -24,14 +24,23 @@ std::string weight(const VehicleParams& p) {
          " N but must equal mass × gravity = " + config_number(mg) + " N (within 1e-6 relative)";
 }
 
-std::string mass_diagonal(const VehicleParams& p, int i) {
+// The i-th diagonal entries of M_RB and of the added mass, in ν's order.
+double rigid_entry(const VehicleParams& p, int i) {
   const MassProperties& mp = p.mass;
-  const AddedMass& am = p.added_mass;
   const double rigid[6] = {mp.mass, mp.mass, mp.mass, mp.I_x, mp.I_y, mp.I_z};
+  return rigid[i];
+}
+
+double added_entry(const VehicleParams& p, int i) {
+  const AddedMass& am = p.added_mass;
   const double added[6] = {am.X_udot, am.Y_vdot, am.Z_wdot, am.K_pdot, am.M_qdot, am.N_rdot};
+  return added[i];
+}
+
+std::string mass_diagonal(const VehicleParams& p, int i) {
   const char* name[6] = {"m − X_udot",   "m − Y_vdot",   "m − Z_wdot",
                          "I_x − K_pdot", "I_y − M_qdot", "I_z − N_rdot"};
-  const double m_ii = rigid[i] - added[i];
+  const double m_ii = rigid_entry(p, i) - added_entry(p, i);
   if (m_ii > 0.0)
     return "";
   return "makes the mass matrix M = M_RB + M_A not positive definite: M(" + std::to_string(i + 1) +
@@ -106,14 +115,11 @@ std::string cg_offset(const VehicleParams& p) {
 }
 
 std::string added_mass_scale(const VehicleParams& p, int i) {
-  const MassProperties& mp = p.mass;
-  const AddedMass& am = p.added_mass;
-  const double rigid[6] = {mp.mass, mp.mass, mp.mass, mp.I_x, mp.I_y, mp.I_z};
-  const double added[6] = {am.X_udot, am.Y_vdot, am.Z_wdot, am.K_pdot, am.M_qdot, am.N_rdot};
-  if (std::abs(added[i]) <= 10 * rigid[i])
+  const double added = added_entry(p, i), rigid = rigid_entry(p, i);
+  if (std::abs(added) <= 10 * rigid)
     return "";
-  return "is " + config_number(added[i]) + ", more than 10 times the rigid-body entry (" +
-         config_number(rigid[i]) +
+  return "is " + config_number(added) + ", more than 10 times the rigid-body entry (" +
+         config_number(rigid) +
          "): a slender hull's added mass is a fraction of its displaced water's mass";
 }
 

@@ -99,6 +99,22 @@ class VehicleFileTest : public ::testing::Test {
     EXPECT_NE(what.find(fragment), std::string::npos) << what;
   }
 
+  // One edit of the good file, the key it must be blamed on, a message fragment.
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* key;
+    const char* fragment;
+  };
+  template <std::size_t N>
+  void expect_each_refused(const Case (&cases)[N]) {
+    for (const Case& c : cases) {
+      SCOPED_TRACE(c.to);
+      const std::string text = replace_once(good_, c.from, c.to);
+      expect_error(error_of(text), line_of(text, c.to), c.key, c.fragment);
+    }
+  }
+
   fs::path dir_;
   std::string good_;
 };
@@ -350,12 +366,6 @@ TEST_F(VehicleFileTest, PositiveDiagonalDamping) {
 
 TEST_F(VehicleFileTest, OtherImpossibleValues) {
   // Each edit of the good file, the key it must be blamed on, and a message fragment.
-  struct Case {
-    const char* from;
-    const char* to;
-    const char* key;
-    const char* fragment;
-  };
   const Case cases[] = {
       {"water_density: 1000.0", "water_density: 0", "water_density", "must be > 0"},
       {"gravity: 9.81", "gravity: -9.81", "gravity", "must be > 0"},
@@ -373,22 +383,12 @@ TEST_F(VehicleFileTest, OtherImpossibleValues) {
       {"r_fin: 0.10", "r_fin: -0.10", "fins.r_fin", "must be >= 0"},
       {"name: LAUV", "name: \"\"", "name", "must not be empty"},
   };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.to);
-    const std::string text = replace_once(good_, c.from, c.to);
-    expect_error(error_of(text), line_of(text, c.to), c.key, c.fragment);
-  }
+  expect_each_refused(cases);
 }
 
 TEST_F(VehicleFileTest, NumbersNoVehicleOfThisKindHasAreRefused) {
   // Each is finite and of the right sign, but no LAUV-class vehicle has it,
   // or the fixed step could not integrate it.
-  struct Case {
-    const char* from;
-    const char* to;
-    const char* key;
-    const char* fragment;
-  };
   const Case cases[] = {
       {"water_density: 1000.0", "water_density: 1500", "water_density", "[900, 1100] kg/m³"},
       {"gravity: 9.81", "gravity: 3.71", "gravity", "9.78 (equator)"},
@@ -408,11 +408,7 @@ TEST_F(VehicleFileTest, NumbersNoVehicleOfThisKindHasAreRefused) {
       // Written normal, stored (in rad) subnormal.
       {"max_angle_deg: 25.0", "max_angle_deg: 1e-307", "fins.max_angle_deg", "subnormal"},
   };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.to);
-    const std::string text = replace_once(good_, c.from, c.to);
-    expect_error(error_of(text), line_of(text, c.to), c.key, c.fragment);
-  }
+  expect_each_refused(cases);
 }
 
 TEST_F(VehicleFileTest, ValidateInMemoryReportsLineZero) {
