@@ -27,6 +27,14 @@ double FinServoDynamics::step(double angle, double setpoint, double dt) const {
   return angle + std::clamp(target - angle, -max_move, max_move);
 }
 
+double FinServoDynamics::step(double angle, double setpoint, double dt,
+                              const FinHealth& health) const {
+  const double limit = std::min(p_.max_angle, health.max_angle);
+  const double target = health.jammed ? health.jam_angle : std::clamp(setpoint, -limit, limit);
+  const double max_move = std::min(p_.max_rate, health.max_rate) * dt;
+  return angle + std::clamp(target - angle, -max_move, max_move);
+}
+
 ActuatorDynamics::ActuatorDynamics(const VehicleParams& params)
     : thruster_(params.thruster), servo_(params.fins), max_angle_(params.fins.max_angle) {}
 
@@ -41,15 +49,20 @@ void ActuatorDynamics::set_command(const ActuatorCommand& command) {
 }
 
 void ActuatorDynamics::step(double dt) {
-  state_.rpm = thruster_.step(state_.rpm, command_.thruster, dt);
+  const ThrusterHealth& t = health_.thruster;
+  if (t.stuck)
+    state_.rpm = t.stuck_rpm;
+  else
+    state_.rpm = thruster_.step(state_.rpm, t.dead ? 0.0 : command_.thruster, dt);
   for (int i = 0; i < kFinCount; ++i) {
-    state_.fin_angle[i] = servo_.step(state_.fin_angle[i], command_.fin_angle[i], dt);
+    state_.fin_angle[i] = servo_.step(state_.fin_angle[i], command_.fin_angle[i], dt,
+                                      health_.fins[static_cast<std::size_t>(i)]);
   }
 }
 
 ActuationInput ActuatorDynamics::actuation() const {
   ActuationInput in;
-  in.propeller_thrust = thruster_.thrust(state_.rpm);
+  in.propeller_thrust = thruster_.thrust(state_.rpm) * health_.thruster.efficiency;
   in.fin_angle = state_.fin_angle;
   return in;
 }

@@ -3,6 +3,7 @@
 #include "lauv/model/hydrodynamics.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -132,13 +133,18 @@ double HydrodynamicModel::submerged_fraction(double depth) const {
   return (std::acos(t) - t * std::sqrt(1.0 - t * t)) / std::numbers::pi;
 }
 
+void HydrodynamicModel::set_buoyancy_loss(double newtons) {
+  if (std::isfinite(newtons))
+    buoyancy_loss_ = std::clamp(newtons, 0.0, params_.mass.buoyancy);
+}
+
 Vector6 HydrodynamicModel::restoring_forces(const Quaternion& attitude, double depth) const {
   // Spec §2.4 from the rotation: Rᵀ e_z = (−sinθ, cosθ sinφ, cosθ cosφ) is "down" in
   // body axes. Weight W acts at the CG (moment r_g × f_g), buoyancy at the CB, which
   // is the body origin, so it gives no moment. g(η) is the negative of that wrench.
   const MassProperties& mp = params_.mass;
   const Vector3 down_body = rotation_body_to_ned(attitude).transpose() * Vector3::UnitZ();
-  const double buoyancy = mp.buoyancy * submerged_fraction(depth);
+  const double buoyancy = (mp.buoyancy - buoyancy_loss_) * submerged_fraction(depth);
   const Vector3 f_g = mp.weight * down_body;
   const Vector3 f_b = -buoyancy * down_body;
 

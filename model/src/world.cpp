@@ -232,6 +232,14 @@ void World::set_actuator_state(VehicleId id, const ActuatorState& s) {
   vehicle(id).actuators.set_state(s);
 }
 
+void World::set_actuator_health(VehicleId id, const ActuatorHealth& health) {
+  vehicle(id).actuators.set_health(health);
+}
+
+void World::set_buoyancy_loss(VehicleId id, double newtons) {
+  vehicle(id).model.set_buoyancy_loss(newtons);
+}
+
 const std::string& World::name(VehicleId id) const {
   return vehicle(id).name;
 }

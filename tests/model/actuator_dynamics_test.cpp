@@ -120,5 +120,66 @@ TEST(ActuatorDynamics, ActuationReportsThrustOfTheCurrentRpm) {
   EXPECT_NEAR(act.actuation().propeller_thrust, 14.4, 1e-6);
 }
 
+// What fault injection leaves the actuators (ActuatorHealth): the model obeys it.
+TEST(ActuatorHealth, AJammedFinGoesToItsAngleAtItsRateAndHoldsItWhateverIsCommanded) {
+  ActuatorDynamics a(spec_vehicle());
+  ActuatorHealth h;
+  h.fins[1].jammed = true;
+  h.fins[1].jam_angle = 0.1;
+  a.set_health(h);
+  ActuatorCommand c;
+  c.fin_angle = {0.3, -0.3, 0.3, -0.3};
+  a.set_command(c);
+  a.step(0.01);  // 333 °/s × 10 ms = 0.058 rad
+  EXPECT_NEAR(a.state().fin_angle[1], 333.0 * M_PI / 180.0 * 0.01, 1e-12);
+  for (int i = 0; i < 100; ++i)
+    a.step(0.01);
+  EXPECT_EQ(a.state().fin_angle[1], 0.1);
+  EXPECT_NEAR(a.state().fin_angle[0], 0.3, 1e-12) << "the other fins follow their command";
+  a.set_health({});
+  a.step(1.0);
+  EXPECT_NEAR(a.state().fin_angle[1], -0.3, 1e-12) << "freed, it follows again";
+}
+
+TEST(ActuatorHealth, AReducedRangeAndASlowerServoLimitOnlyTheirFin) {
+  ActuatorDynamics a(spec_vehicle());
+  ActuatorHealth h;
+  h.fins[3].max_angle = 0.05;
+  h.fins[0].max_rate = 0.5;
+  a.set_health(h);
+  ActuatorCommand c;
+  c.fin_angle = {0.3, 0.3, 0.3, 0.3};
+  a.set_command(c);
+  a.step(0.1);
+  EXPECT_NEAR(a.state().fin_angle[0], 0.05, 1e-12);  // 0.5 rad/s × 0.1 s
+  EXPECT_EQ(a.state().fin_angle[1], 0.3) << "a healthy fin reaches its command";
+  EXPECT_EQ(a.state().fin_angle[3], 0.05);
+}
+
+TEST(ActuatorHealth, EfficiencyScalesThrustAStuckRotorHoldsAndADeadMotorSpinsDown) {
+  ActuatorDynamics a(spec_vehicle());
+  ActuatorState s;
+  s.rpm = 2500;
+  a.set_state(s);
+  ActuatorCommand c;
+  c.thruster = 1.0;
+  a.set_command(c);
+  ActuatorHealth h;
+  h.thruster.efficiency = 0.25;
+  a.set_health(h);
+  EXPECT_DOUBLE_EQ(a.actuation().propeller_thrust, 0.25 * 14.4);
+  h = {};
+  h.thruster.stuck = true;
+  h.thruster.stuck_rpm = 800;
+  a.set_health(h);
+  a.step(0.01);
+  EXPECT_EQ(a.state().rpm, 800);
+  h = {};
+  h.thruster.dead = true;
+  a.set_health(h);
+  a.step(0.15);  // one time constant toward 0
+  EXPECT_NEAR(a.state().rpm, 800 * std::exp(-1.0), 1e-9);
+}
+
 }  // namespace
 }  // namespace lauv::model

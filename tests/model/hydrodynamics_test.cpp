@@ -555,5 +555,21 @@ TEST(HydrodynamicsRealTime, AccelerationDoesNotAllocate) {
   EXPECT_TRUE(sum.allFinite());
 }
 
+TEST(Restoring, ALeaksLostBuoyancyPullsTheHullDownByJustThatMuch) {
+  HydrodynamicModel m(lauv_params());
+  const Quaternion level = Quaternion::Identity();
+  const Vector6 healthy = m.restoring_forces(level, 5.0);
+  m.set_buoyancy_loss(2.5);
+  const Vector6 leaking = m.restoring_forces(level, 5.0);
+  // g(η)'s heave is B − W level (it sits on the left of M ν̇ + ... + g = τ):
+  // 2.5 N less buoyancy is 2.5 N less g, so 2.5 N more net force down.
+  EXPECT_NEAR(leaking(2) - healthy(2), -2.5, 1e-12);
+  EXPECT_EQ(leaking.tail<3>(), healthy.tail<3>()) << "lost at the CB: no moment";
+  m.set_buoyancy_loss(1e9);
+  EXPECT_EQ(m.buoyancy_loss(), lauv_params().mass.buoyancy) << "no more than all of it";
+  m.set_buoyancy_loss(std::nan(""));
+  EXPECT_EQ(m.buoyancy_loss(), lauv_params().mass.buoyancy) << "a NaN changes nothing";
+}
+
 }  // namespace
 }  // namespace lauv::model

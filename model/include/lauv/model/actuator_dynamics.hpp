@@ -8,6 +8,9 @@
 // actuator drivers reject and count such commands before they get here.
 #pragma once
 
+#include <array>
+#include <limits>
+
 #include "lauv/model/types.hpp"
 #include "lauv/model/vehicle_params.hpp"
 
@@ -23,6 +26,28 @@ struct ActuatorCommand {
 struct ActuatorState {
   double rpm = 0.0;       // propeller speed, rpm (signed)
   FinAngles fin_angle{};  // actual fin deflections, rad
+};
+
+/// What one fin servo can still do. Healthy: the vehicle's own limits.
+/// Fault injection (drivers/vehicle_faults.hpp) lowers them; the model obeys.
+struct FinHealth {
+  bool jammed = false;     // drives to jam_angle at its rate and holds it, whatever is commanded
+  double jam_angle = 0.0;  // rad
+  double max_angle = std::numeric_limits<double>::infinity();  // rad: a reduced range
+  double max_rate = std::numeric_limits<double>::infinity();   // rad/s: a slower servo
+};
+
+/// What the thruster can still do.
+struct ThrusterHealth {
+  double efficiency = 1.0;  // thrust × this: a fouled or damaged propeller, [0, 1]
+  bool stuck = false;       // rpm held at stuck_rpm, whatever is commanded
+  double stuck_rpm = 0.0;
+  bool dead = false;  // the motor gives nothing: rpm decays to 0 through its lag
+};
+
+struct ActuatorHealth {
+  ThrusterHealth thruster;
+  std::array<FinHealth, kFinCount> fins{};
 };
 
 class ThrusterDynamics {
@@ -46,6 +71,8 @@ class FinServoDynamics {
   explicit FinServoDynamics(const FinParams& p) : p_(p) {}
   /// Moves the angle toward the saturated setpoint by at most max_rate·dt.
   double step(double angle, double setpoint, double dt) const;
+  /// The same within what a degraded servo can still do.
+  double step(double angle, double setpoint, double dt, const FinHealth& health) const;
 
  private:
   FinParams p_;
@@ -62,12 +89,16 @@ class ActuatorDynamics {
   void set_command(const ActuatorCommand& command);
   const ActuatorCommand& command() const { return command_; }
 
-  /// Advances rpm and fin angles by dt.
+  /// What the actuators can still do from now on (healthy by default).
+  void set_health(const ActuatorHealth& health) { health_ = health; }
+  const ActuatorHealth& health() const { return health_; }
+
+  /// Advances rpm and fin angles by dt, within their health.
   void step(double dt);
 
   const ActuatorState& state() const { return state_; }
   void set_state(const ActuatorState& s) { state_ = s; }
-  /// What the hull feels now: propeller thrust and actual fin angles.
+  /// What the hull feels now: propeller thrust (× its efficiency) and actual fin angles.
   ActuationInput actuation() const;
 
   const ThrusterDynamics& thruster() const { return thruster_; }
@@ -78,6 +109,7 @@ class ActuatorDynamics {
   double max_angle_;
   ActuatorCommand command_;
   ActuatorState state_;
+  ActuatorHealth health_;
 };
 
 }  // namespace lauv::model

@@ -35,6 +35,11 @@ class HydrodynamicModel {
 
   const VehicleParams& params() const { return params_; }
 
+  /// Buoyancy lost to water taken in (a leak: drivers/vehicle_faults.hpp), N,
+  /// at the CB, from now on; 0 by default. Clamped to [0, B].
+  void set_buoyancy_loss(double newtons);
+  double buoyancy_loss() const { return buoyancy_loss_; }
+
   /// M = M_RB + M_A (spec §2.1), constant.
   const Matrix6& mass_matrix() const { return mass_; }
 
@@ -48,7 +53,8 @@ class HydrodynamicModel {
   Vector6 damping_forces(const Vector6& nu_r) const;
 
   /// g(η) (spec §2.4) for the attitude and CB depth (m, + down), with the
-  /// buoyancy scaled by the submerged fraction of the hull near the surface.
+  /// buoyancy (less any buoyancy_loss()) scaled by the submerged fraction of
+  /// the hull near the surface.
   Vector6 restoring_forces(const Quaternion& attitude, double depth) const;
 
   /// Fraction (0..1) of the hull's buoyancy acting when its axis is at `depth`: the
@@ -74,6 +80,7 @@ class HydrodynamicModel {
 
  private:
   VehicleParams params_;
+  double buoyancy_loss_ = 0.0;
   Matrix6 mass_;
   Eigen::LDLT<Matrix6> mass_ldlt_;  // M is symmetric positive definite
 };

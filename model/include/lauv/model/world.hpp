@@ -61,6 +61,10 @@ class World {
   void set_command(VehicleId id, const ActuatorCommand& command);
   /// Sets the actuator state directly (e.g. a vehicle already at cruise rpm).
   void set_actuator_state(VehicleId id, const ActuatorState& state);
+  /// What the actuators can still do, from the next step on (ActuatorDynamics).
+  void set_actuator_health(VehicleId id, const ActuatorHealth& health);
+  /// Buoyancy lost to a leak, N, from the next step on (HydrodynamicModel).
+  void set_buoyancy_loss(VehicleId id, double newtons);
 
   /// Advances every vehicle by one step, all or nothing (update, then commit).
   /// First, for every vehicle in the order added and without changing anything
