@@ -109,8 +109,10 @@ class ConfigReader {
     if (!present(key, f))
       return;
     const std::int64_t n = s_.integer(key);
+    // (n > 0 first: a negative n cast to unsigned would read as huge.)
     if (n < static_cast<std::int64_t>(std::numeric_limits<I>::min()) ||
-        static_cast<std::uint64_t>(n) > static_cast<std::uint64_t>(std::numeric_limits<I>::max()))
+        (n > 0 &&
+         static_cast<std::uint64_t>(n) > static_cast<std::uint64_t>(std::numeric_limits<I>::max())))
       s_.fail(key, "expected a whole number in [" + std::to_string(std::numeric_limits<I>::min()) +
                        ", " + std::to_string(std::numeric_limits<I>::max()) + "], got " +
                        std::to_string(n));
