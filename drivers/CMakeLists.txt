@@ -20,6 +20,8 @@ add_library(lauv_drivers
   src/vehicle_sensors.cpp
   src/command_check.cpp
   src/actuator_drivers.cpp
+  src/fault.cpp
+  src/vehicle_faults.cpp
 )
 add_library(lauv::drivers ALIAS lauv_drivers)
 target_include_directories(lauv_drivers PUBLIC

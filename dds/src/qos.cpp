@@ -29,6 +29,11 @@ Qos make_qos(StreamKind kind, const QosOptions& o) {
       dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
       break;
+    case StreamKind::kEvent:
+      dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
   }
   return q;
 }

@@ -22,13 +22,22 @@ std::int64_t DvlDriver::measure(const SensorContext& ctx, lauv_msg_Dvl& m) noexc
   const double h = altitude_.apply(lock ? altitude : 0.0, noise_);
 
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
-  m.bottom_lock = lock;
-  if (lock) {
-    for (int i = 0; i < 3; ++i)
-      m.velocity[i] = v[i];
-    m.altitude = h;
+  if (!lock) {
+    without_lock(m);
+    return ctx.sim_time_ns;
   }
+  m.bottom_lock = true;
+  for (int i = 0; i < 3; ++i)
+    m.velocity[i] = v[i];
+  m.altitude = h;
   return ctx.sim_time_ns;
+}
+
+void DvlDriver::without_lock(lauv_msg_Dvl& m) noexcept {
+  const lauv_msg_Header header = m.header;
+  m = lauv_msg_Dvl{};
+  m.header = header;
+  m.bottom_lock = false;
 }
 
 }  // namespace lauv::drivers

@@ -33,6 +33,15 @@ void GpsDriver::observe(const SensorContext& ctx) noexcept {
     surfaced_since_ns_ = ctx.sim_time_ns;
 }
 
+void GpsDriver::without_fix(lauv_msg_Gps& m) noexcept {
+  const lauv_msg_Header header = m.header;
+  m = lauv_msg_Gps{};
+  m.header = header;
+  m.valid = false;
+  m.satellites = 0;
+  m.hdop = 99.99;
+}
+
 std::int64_t GpsDriver::measure(const SensorContext& ctx, lauv_msg_Gps& m) noexcept {
   const model::Vector3 antenna = antenna_ned(ctx);
   const model::Vector3 v_ned = ctx.state->attitude * model::Vector3(ctx.state->nu.head<3>());
@@ -45,12 +54,11 @@ std::int64_t GpsDriver::measure(const SensorContext& ctx, lauv_msg_Gps& m) noexc
 
   fill_header(m.header, ctx.vehicle_name, ctx.sim_time_ns);
   const bool fix = surfaced_since_ns_ >= 0 && ctx.sim_time_ns - surfaced_since_ns_ >= ttff_ns_;
-  m.valid = fix;
   if (!fix) {
-    m.satellites = 0;
-    m.hdop = 99.99;
+    without_fix(m);
     return ctx.sim_time_ns;
   }
+  m.valid = true;
   const GeodeticPosition p = plane_.ned_to_geodetic(antenna + error);
   m.satellites = profile_.satellites;
   m.hdop = profile_.hdop;

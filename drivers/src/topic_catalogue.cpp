@@ -30,7 +30,9 @@ std::vector<dds::TopicSpec> make_catalogue() {
                                            Direction::kDaemonSubscribes, true));
   for_each_type(SimulatorStreams{}, [&]<class S>(std::type_identity<S>) {
     // The clock is latched: a late joiner sees the time at once.
-    const StreamKind kind = S::per_vehicle ? StreamKind::kSensor : StreamKind::kLatched;
+    StreamKind kind = S::per_vehicle ? StreamKind::kSensor : StreamKind::kLatched;
+    if constexpr (requires { S::event; })
+      kind = StreamKind::kEvent;
     c.push_back(
         checked<typename S::Message>(S::name, kind, Direction::kDaemonPublishes, S::per_vehicle));
   });

@@ -23,6 +23,8 @@ const char* kind_name(dds::StreamKind k) {
       return "latched";
     case dds::StreamKind::kProtocol:
       return "protocol";
+    case dds::StreamKind::kEvent:
+      return "event";
   }
   return "?";
 }

@@ -7,3 +7,4 @@ lauv_add_test(sensor_drivers_test SOURCES sensor_drivers_test.cpp LIBS lauv::dri
 lauv_add_test(device_profile_test SOURCES device_profile_test.cpp LIBS lauv::drivers)
 lauv_add_test(vehicle_sensors_test SOURCES vehicle_sensors_test.cpp LIBS lauv::drivers)
 lauv_add_test(topic_catalogue_test SOURCES topic_catalogue_test.cpp LIBS lauv::topics)
+lauv_add_test(vehicle_faults_test SOURCES vehicle_faults_test.cpp LIBS lauv::drivers)

@@ -12,7 +12,10 @@
 //   latched  reliable, keep-last 1, transient-local: clock, status and
 //            configuration-like topics a late joiner must see at once;
 //   protocol reliable, keep-last 64, volatile: lock-step acknowledgements,
-//            none may be lost.
+//            none may be lost;
+//   event    reliable, keep-last 64, transient-local: things that happen
+//            now and then (a fault starts or ends), none lost, and the
+//            recent ones seen by a reader that joins later.
 #pragma once
 
 #include <dds/dds.h>
@@ -24,7 +27,7 @@
 
 namespace lauv::dds {
 
-enum class StreamKind { kSensor, kCommand, kLatched, kProtocol };
+enum class StreamKind { kSensor, kCommand, kLatched, kProtocol, kEvent };
 
 struct QosOptions {
   bool reliable_sensors = false;                                  // lock-step runs

@@ -7,6 +7,8 @@
 //   Message  the IDL type it publishes (idl/lauv/msg/sensors.idl)
 //   Profile  what the device file says of it (its fields: serialize())
 //   Driver   the simulated driver, built from (Profile, SensorSetup)
+//   fault_fields, valid_flag, lose_fix
+//            what a sensor fault may act on (fault_targets.hpp)
 // Everything else iterates the lists below: the stream ids and the sample
 // payload, the device file's sections, the vehicle's sensors, the topic
 // catalogue (topic_catalogue.hpp) and with it the daemon's writers, the
@@ -23,6 +25,7 @@
 #include "lauv/drivers/ctd_driver.hpp"
 #include "lauv/drivers/depth_driver.hpp"
 #include "lauv/drivers/dvl_driver.hpp"
+#include "lauv/drivers/fault_targets.hpp"
 #include "lauv/drivers/gps_driver.hpp"
 #include "lauv/drivers/imu_driver.hpp"
 #include "lauv/drivers/lbl_driver.hpp"
@@ -41,6 +44,12 @@ struct Imu {
   using Message = lauv_msg_Imu;
   using Profile = ImuProfile;
   using Driver = ImuDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"angular_velocity", offsetof(Message, angular_velocity), 3, "rad/s"},
+      {"specific_force", offsetof(Message, specific_force), 3, "m/s²"},
+      {"attitude", offsetof(Message, attitude), 3, "rad"},
+      {"heading", offsetof(Message, heading), 1, "rad"},
+  };
 };
 struct Depth {
   static constexpr const char* name = "depth";
@@ -48,6 +57,10 @@ struct Depth {
   using Message = lauv_msg_DepthSensor;
   using Profile = DepthProfile;
   using Driver = DepthDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"depth", offsetof(Message, depth), 1, "m"},
+      {"pressure", offsetof(Message, pressure), 1, "Pa"},
+  };
 };
 struct Gps {
   static constexpr const char* name = "gps";
@@ -55,6 +68,17 @@ struct Gps {
   using Message = lauv_msg_Gps;
   using Profile = GpsProfile;
   using Driver = GpsDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"latitude", offsetof(Message, latitude), 1, "deg"},
+      {"longitude", offsetof(Message, longitude), 1, "deg"},
+      {"altitude", offsetof(Message, altitude), 1, "m"},
+      {"speed_over_ground", offsetof(Message, speed_over_ground), 1, "m/s"},
+      {"course_over_ground", offsetof(Message, course_over_ground), 1, "rad"},
+      {"hdop", offsetof(Message, hdop), 1, ""},
+  };
+  static constexpr const char* valid_flag = "valid";
+  static constexpr std::size_t valid_offset = offsetof(Message, valid);
+  static void lose_fix(Message& m) noexcept { GpsDriver::without_fix(m); }
 };
 struct Lbl {
   static constexpr const char* name = "lbl";
@@ -62,6 +86,12 @@ struct Lbl {
   using Message = lauv_msg_LblRange;
   using Profile = LblProfile;
   using Driver = LblDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"range", offsetof(Message, range), 1, "m"},
+      {"travel_time", offsetof(Message, travel_time), 1, "s"},
+  };
+  static constexpr const char* valid_flag = "valid";
+  static constexpr std::size_t valid_offset = offsetof(Message, valid);
 };
 struct Dvl {
   static constexpr const char* name = "dvl";
@@ -69,6 +99,13 @@ struct Dvl {
   using Message = lauv_msg_Dvl;
   using Profile = DvlProfile;
   using Driver = DvlDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"velocity", offsetof(Message, velocity), 3, "m/s"},
+      {"altitude", offsetof(Message, altitude), 1, "m"},
+  };
+  static constexpr const char* valid_flag = "bottom_lock";
+  static constexpr std::size_t valid_offset = offsetof(Message, bottom_lock);
+  static void lose_fix(Message& m) noexcept { DvlDriver::without_lock(m); }
 };
 struct Altimeter {
   static constexpr const char* name = "altimeter";
@@ -76,6 +113,11 @@ struct Altimeter {
   using Message = lauv_msg_Altimeter;
   using Profile = AltimeterProfile;
   using Driver = AltimeterDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"altitude", offsetof(Message, altitude), 1, "m"},
+  };
+  static constexpr const char* valid_flag = "valid";
+  static constexpr std::size_t valid_offset = offsetof(Message, valid);
 };
 struct Ctd {
   static constexpr const char* name = "ctd";
@@ -83,6 +125,13 @@ struct Ctd {
   using Message = lauv_msg_Ctd;
   using Profile = CtdProfile;
   using Driver = CtdDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"temperature", offsetof(Message, temperature), 1, "°C"},
+      {"conductivity", offsetof(Message, conductivity), 1, "S/m"},
+      {"pressure", offsetof(Message, pressure), 1, "Pa"},
+      {"salinity", offsetof(Message, salinity), 1, ""},
+      {"sound_speed", offsetof(Message, sound_speed), 1, "m/s"},
+  };
 };
 
 }  // namespace devices
@@ -93,7 +142,8 @@ using Devices = TypeList<devices::Imu, devices::Depth, devices::Gps, devices::Lb
                          devices::Altimeter, devices::Ctd>;
 
 /// The loop's streams that are not devices: the actuator drivers' feedback,
-/// the ground truth and the end-of-tick clock mark (per_vehicle false).
+/// the ground truth, the faults' starts and ends, and the end-of-tick clock
+/// mark (per_vehicle false).
 namespace streams {
 struct ThrusterState {
   static constexpr const char* name = "thruster/state";
@@ -110,6 +160,12 @@ struct GroundTruth {
   static constexpr bool per_vehicle = true;
   using Message = lauv_msg_GroundTruth;
 };
+struct FaultState {  // fault injection: one sample as a fault starts, one as it ends
+  static constexpr const char* name = "faults";
+  static constexpr bool per_vehicle = true;
+  static constexpr bool event = true;  // reliable and kept for late joiners
+  using Message = lauv_msg_FaultState;
+};
 struct Clock {
   static constexpr const char* name = "lauvsim/clock";
   static constexpr bool per_vehicle = false;
@@ -117,8 +173,8 @@ struct Clock {
 };
 }  // namespace streams
 
-using SimulatorStreams =
-    TypeList<streams::ThrusterState, streams::FinState, streams::GroundTruth, streams::Clock>;
+using SimulatorStreams = TypeList<streams::ThrusterState, streams::FinState, streams::GroundTruth,
+                                  streams::FaultState, streams::Clock>;
 /// Everything the loop queues for the publisher; a StreamId indexes this.
 using Streams = concat_t<Devices, SimulatorStreams>;
 

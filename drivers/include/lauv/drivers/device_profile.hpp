@@ -45,6 +45,14 @@ struct DeviceProfile {
   const std::optional<typename D::Profile>& sensor() const noexcept {
     return std::get<std::optional<typename D::Profile>>(sensors);
   }
+  /// Whether it has a profile for the device of stream `id`.
+  bool carries(StreamId id) const noexcept {
+    bool found = false;
+    for_each_type(Devices{}, [&]<class D>(std::type_identity<D>) {
+      found = found || (stream_id<typename D::Message> == id && sensor<D>().has_value());
+    });
+    return found;
+  }
 };
 
 template <class A>

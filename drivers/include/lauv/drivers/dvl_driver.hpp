@@ -41,6 +41,10 @@ class DvlDriver final : public SensorOf<lauv_msg_Dvl> {
  public:
   DvlDriver(const DvlProfile& profile, const SensorSetup& setup);
 
+  /// What the DVL reports without bottom lock (header kept): no lock, no
+  /// velocity, altitude 0.
+  static void without_lock(lauv_msg_Dvl& m) noexcept;
+
  private:
   std::int64_t measure(const SensorContext& ctx, lauv_msg_Dvl& m) noexcept override;
 

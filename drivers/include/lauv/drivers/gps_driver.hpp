@@ -59,6 +59,10 @@ class GpsDriver final : public SensorOf<lauv_msg_Gps> {
   /// The fix is converted to WGS-84 through `setup.origin`.
   GpsDriver(const GpsProfile& profile, const SensorSetup& setup);
 
+  /// What the receiver reports without a fix (header kept): not valid, no
+  /// satellites, HDOP 99.99, no position or velocity.
+  static void without_fix(lauv_msg_Gps& m) noexcept;
+
  private:
   void observe(const SensorContext& ctx) noexcept override;
   std::int64_t measure(const SensorContext& ctx, lauv_msg_Gps& m) noexcept override;
