@@ -72,7 +72,7 @@ void DdsInterface::join() {
 }
 
 void DdsInterface::publish_telemetry(const TelemetrySnapshot& t, std::int64_t ticks,
-                                     std::int64_t sim_time_ns, bool degraded) {
+                                     int faults_active, std::int64_t sim_time_ns, bool degraded) {
   lauv_msg_DaemonTelemetry m{};
   drivers::fill_header(m.header, "", sim_time_ns);
   m.ticks = ticks;
@@ -88,6 +88,7 @@ void DdsInterface::publish_telemetry(const TelemetrySnapshot& t, std::int64_t ti
   m.real_time_factor = t.real_time_factor;
   m.commands_rejected = commands_rejected();
   m.degraded = degraded;
+  m.faults_active = static_cast<std::uint32_t>(faults_active);
   telemetry_.write(m);
 }
 

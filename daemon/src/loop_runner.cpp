@@ -78,6 +78,12 @@ void LoopRunner::publish_truth() noexcept {
 void LoopRunner::log_driver_events() noexcept {
   for (int v : sim_.failsafes_engaged())
     ch_.log->push({LoopLogKind::kFailsafe, sim_.tick(), v, 0});
+  for (const Simulation::FaultEvent& f : sim_.fault_events()) {
+    const std::int64_t c = static_cast<std::int64_t>(f.change.id) * 64 +
+                           static_cast<std::int64_t>(f.change.kind) * 2 + (f.change.active ? 1 : 0);
+    ch_.log->push({LoopLogKind::kFault, sim_.tick(), f.vehicle, c});
+  }
+  control_.faults_active.store(sim_.faults_active(), std::memory_order_relaxed);
   const std::int64_t refused = sim_.samples_refused();
   if (refused != refused_logged_ && (refused_logged_ == 0 || refused - refused_logged_ >= 1000)) {
     ch_.log->push({LoopLogKind::kSamplesDropped, sim_.tick(), refused, 0});

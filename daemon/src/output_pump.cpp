@@ -4,6 +4,8 @@
 
 #include <thread>
 
+#include "lauv/drivers/fault.hpp"
+
 namespace lauv::daemon {
 
 void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns,
@@ -34,6 +36,15 @@ void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns,
               : std::to_string(e.b),
           t);
       break;
+    case LoopLogKind::kFault: {
+      const auto kind = static_cast<drivers::FaultKind>((e.c % 64) / 2);
+      spdlog::warn("{}: fault {} ({}) {} at t={:.2f}s",
+                   e.b >= 0 && static_cast<std::size_t>(e.b) < vehicles.size()
+                       ? vehicles[static_cast<std::size_t>(e.b)].name
+                       : std::to_string(e.b),
+                   e.c / 64, drivers::fault_kind_name(kind), e.c % 2 ? "started" : "ended", t);
+      break;
+    }
     case LoopLogKind::kSamplesDropped:
       spdlog::error("tick {}: the DDS publisher queue is full: {} driver sample(s) dropped so far",
                     e.a, e.b);

@@ -1,6 +1,7 @@
 #include "lauv/daemon/simulation.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/platform/tick_rate.hpp"
@@ -19,6 +20,38 @@ namespace {
 struct NullSink final : drivers::SampleSink {
   bool push(const drivers::OutgoingSample&) noexcept override { return true; }
 };
+
+// A vehicle's sensor samples on their way through its faults.
+class FaultedSink final : public drivers::SampleSink {
+ public:
+  FaultedSink(drivers::VehicleFaults& faults, drivers::SampleSink& sink)
+      : faults_(faults), sink_(sink) {}
+  bool push(const drivers::OutgoingSample& s) noexcept override {
+    drivers::OutgoingSample faulted = s;
+    return !faults_.apply(faulted) || sink_.push(faulted);  // a dropout is not a refusal
+  }
+
+ private:
+  drivers::VehicleFaults& faults_;
+  drivers::SampleSink& sink_;
+};
+
+// The scenario's faults of vehicle `v`; each must cover a tick boundary.
+std::vector<drivers::FaultSpec> faults_of(const Scenario& scenario, int v, std::int64_t period_ns) {
+  std::vector<drivers::FaultSpec> out;
+  for (const drivers::FaultSpec& f : scenario.faults()) {
+    if (f.vehicle != v)
+      continue;
+    const auto first_tick = [&](std::int64_t t) { return (t + period_ns - 1) / period_ns; };
+    if (f.end_ns >= 0 && first_tick(f.end_ns) <= first_tick(f.start_ns)) {
+      throw std::invalid_argument("fault " + std::to_string(f.id) + " (" +
+                                  drivers::fault_kind_name(f.kind) +
+                                  ") is over before the next tick: it would never act");
+    }
+    out.push_back(f);
+  }
+  return out;
+}
 
 lauv_msg_RunModeKind mode_kind(RunMode m) {
   switch (m) {
@@ -44,8 +77,12 @@ Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
   sensors_.reserve(config.vehicles.size());
   actuators_.reserve(config.vehicles.size());
   failsafes_.reserve(config.vehicles.size());
+  faults_.reserve(config.vehicles.size());
+  fault_events_.reserve(2 * scenario.faults().size());  // the first step advances twice
   for (const VehicleConfig& v : config.vehicles) {
     names_.push_back(v.name);
+    faults_.emplace_back(faults_of(scenario, static_cast<int>(faults_.size()), period_ns_),
+                         static_cast<int>(faults_.size()), names_.back().c_str(), config.seed);
     actuators_.emplace_back(actuator_config(v, config.loop.period),
                             static_cast<int>(actuators_.size()), names_.back().c_str());
     sensors_.emplace_back(v.devices, static_cast<int>(sensors_.size()), v.name, v.origin,
@@ -84,6 +121,12 @@ void Simulation::apply_external(const ActuatorCommandEvent& e, std::int64_t now_
 }
 
 void Simulation::step(std::span<const ActuatorCommandEvent> external, drivers::SampleSink* sink) {
+  NullSink discard;
+  const bool first = !faults_started_;
+  if (first)  // the faults due at t = 0 act in the first step
+    advance_faults(sink ? *sink : discard);
+  else
+    fault_events_.clear();
   const std::int64_t now = sim_time_ns();
   for (const ActuatorCommandEvent& e : scenario_.due(now))
     apply(e);
@@ -95,6 +138,11 @@ void Simulation::step(std::span<const ActuatorCommandEvent> external, drivers::S
     if (actuators_[static_cast<std::size_t>(v)].supervise(now, c))
       failsafes_.push_back(v);
     world_.set_command(v, c);
+    const drivers::VehicleFaults& f = faults_[static_cast<std::size_t>(v)];
+    if (!f.empty()) {
+      world_.set_actuator_health(v, f.health());
+      world_.set_buoyancy_loss(v, f.buoyancy_loss());
+    }
   }
   world_.step();
   if (world_.failed()) {  // the world refused to advance on a non-finite state
@@ -102,14 +150,30 @@ void Simulation::step(std::span<const ActuatorCommandEvent> external, drivers::S
       failed_tick_ = world_.tick() + 1;
     return;
   }
-  NullSink discard;
   sample(sink ? *sink : discard);
   hash_state();
+}
+
+void Simulation::advance_faults(drivers::SampleSink& sink) {
+  if (!faults_started_)
+    fault_events_.clear();  // the first step reports t = 0's with its own
+  faults_started_ = true;
+  faults_active_ = 0;
+  for (int v = 0; v < world_.vehicle_count(); ++v) {
+    drivers::VehicleFaults& f = faults_[static_cast<std::size_t>(v)];
+    if (f.empty())
+      continue;
+    samples_refused_ += f.advance(sim_time_ns(), world_.actuator_state(v), sink);
+    faults_active_ += f.active_count();
+    for (const drivers::FaultChange& c : f.changes())
+      fault_events_.push_back({v, c});
+  }
 }
 
 void Simulation::sample(drivers::SampleSink& sink) {
   const std::int64_t tick = world_.tick();
   const std::int64_t t = sim_time_ns();
+  advance_faults(sink);
   for (int v = 0; v < world_.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
     drivers::SensorContext ctx;
@@ -122,7 +186,12 @@ void Simulation::sample(drivers::SampleSink& sink) {
     ctx.acceleration = &world_.last_acceleration(v);
     ctx.params = &world_.model(v).params();
     ctx.environment = &world_.environment();
-    samples_refused_ += sensors_[i].sample(ctx, sink);
+    if (faults_[i].empty()) {
+      samples_refused_ += sensors_[i].sample(ctx, sink);
+    } else {
+      FaultedSink faulted(faults_[i], sink);
+      samples_refused_ += sensors_[i].sample(ctx, faulted);
+    }
     samples_refused_ +=
         actuators_[i].sample(tick, t, world_.actuator_state(v), world_.command(v), sink);
     if (tick % truth_ticks_ == 0) {

@@ -74,7 +74,8 @@ void Supervisor::report_telemetry(platform::MonotonicTime now, std::int64_t tick
   spdlog::info("telemetry: {}", t.status_line());
   warn_if_failed(notifier_.status(t.status_line()), "STATUS");
   if (dds_)
-    dds_->publish_telemetry(t, ticks, sim_ns, realtime_.degraded());
+    dds_->publish_telemetry(t, ticks, control_.faults_active.load(std::memory_order_relaxed),
+                            sim_ns, realtime_.degraded());
   next_telemetry_ += config_.telemetry.period;
   if (next_telemetry_ < now)
     next_telemetry_ = now + config_.telemetry.period;

@@ -37,3 +37,4 @@ lauv_add_lauvsimd_test(lauvsimd_autopilot_test SOURCES lauvsimd_autopilot_test.c
 target_compile_definitions(lauvsimd_autopilot_test PRIVATE
   AUTOPILOT_EXE="$<TARGET_FILE:lauvsim-autopilot>")
 add_dependencies(lauvsimd_autopilot_test lauvsim-autopilot)
+lauv_add_test(daemon_fault_injection_test SOURCES fault_injection_test.cpp LIBS lauv::daemon)

@@ -84,5 +84,14 @@ TEST_F(LauvsimdDeterminism, RealtimeRunHashesLikeAFastRun) {
   EXPECT_NE(fast, hash_of({"--seed", "7"}, "fast", "1.99")) << "the hash covers every tick";
 }
 
+TEST_F(LauvsimdDeterminism, EveryKindOfFaultHashesAlikeInRealtimeAndFast) {
+  scenario_ = dir_.write("scenario.yaml", kEveryFaultScenario);
+  const std::string realtime = hash_of({"--seed", "7"}, "realtime", "2");
+  const std::string fast = hash_of({"--seed", "7"}, "fast", "2");
+  EXPECT_EQ(realtime, fast);
+  scenario_ = dir_.write("scenario.yaml", kShortScenario);
+  EXPECT_NE(fast, hash_of({"--seed", "7"}, "fast", "2")) << "the faults act on the run";
+}
+
 }  // namespace
 }  // namespace lauv::daemon

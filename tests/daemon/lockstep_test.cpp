@@ -70,11 +70,11 @@ TEST(LockstepGate, WakeReleasesAWaitingAcquireOnceStopIsSet) {
 // A Simulation and a LoopRunner as the daemon wires them, without the daemon.
 class Loop {
  public:
-  Loop(const std::string& mode, std::int64_t max_ticks)
+  Loop(const std::string& mode, std::int64_t max_ticks, const char* scenario_text = kShortScenario)
       : config_(
             parse_daemon_config(with_random_current(set_key(default_config_text(), "mode:", mode)),
                                 "config.yaml", LAUV_SOURCE_DIR "/config")),
-        scenario_(Scenario::parse(kShortScenario, "scenario.yaml", config_.vehicles)),
+        scenario_(Scenario::parse(scenario_text, "scenario.yaml", config_.vehicles)),
         sim_(config_, scenario_),
         runner_(config_, sim_, control_, LoopChannels{&samples_, nullptr, nullptr, &log_, &gate_},
                 max_ticks) {}
@@ -172,6 +172,35 @@ TEST(LockstepLoop, RunOfKTicksHashesLikeAFastRunAndDirectSteps) {
   EXPECT_EQ(lockstep.sim().state_hash().value(), fast.sim().state_hash().value());
   EXPECT_EQ(fast.sim().state_hash().value(), direct.state_hash().value());
   EXPECT_EQ(lockstep.sim().commands_applied(), 4);
+}
+
+TEST(LockstepLoop, EveryKindOfFaultHashesAlikeInLockstepFastAndDirectSteps) {
+  constexpr std::int64_t kTicks = 200;  // every fault of the scenario starts, most end
+  Loop fast("fast", kTicks, kEveryFaultScenario);
+  fast.run_here();
+  Loop lockstep("lockstep", kTicks, kEveryFaultScenario);
+  lockstep.start();
+  for (std::int64_t i = 1; i <= kTicks; ++i) {
+    lockstep.gate().grant(1);
+    ASSERT_TRUE(eventually([&] { return lockstep.ticks() == i; }));
+  }
+  ASSERT_TRUE(lockstep.join());
+  const DaemonConfig c = parse_daemon_config(with_random_current(default_config_text()),
+                                             "config.yaml", LAUV_SOURCE_DIR "/config");
+  const Scenario s = Scenario::parse(kEveryFaultScenario, "scenario.yaml", c.vehicles);
+  Simulation direct(c, s);
+  while (direct.tick() < kTicks)
+    direct.step();
+  const Scenario plain = Scenario::parse(kShortScenario, "scenario.yaml", c.vehicles);
+  Simulation unfaulted(c, plain);
+  while (unfaulted.tick() < kTicks)
+    unfaulted.step();
+
+  EXPECT_EQ(lockstep.sim().state_hash().value(), fast.sim().state_hash().value());
+  EXPECT_EQ(fast.sim().state_hash().value(), direct.state_hash().value());
+  EXPECT_NE(direct.state_hash().value(), unfaulted.state_hash().value())
+      << "the actuator faults change the run";
+  EXPECT_EQ(direct.faults_active(), 2) << "drift and thruster_lost run to the end";
 }
 
 }  // namespace

@@ -41,18 +41,26 @@ void require_node() {
         << package << " is not installed in " << npm_dir() << ": run scripts/install-deps";
 }
 
-/// lauvsimd in fast mode at `speed` × real time for `duration` s, on `domain`.
+/// lauvsimd in fast mode at `speed` × real time for `duration` s, on `domain`,
+/// with a fault on its CTD every second (so that its faults topic has samples).
 std::unique_ptr<DaemonProcess> start_daemon(const TestDir& dir, int domain, const std::string& name,
                                             const std::string& vehicle, double speed,
                                             double duration) {
   std::string text = with_dds(fast_config_text(), domain);
   text = replace_once(text, "name: lauv_1", "name: " + vehicle);
   const fs::path config = dir.write(name + ".yaml", text);
+  std::string faults = "faults:\n";
+  for (int t = 1; t < duration; ++t)
+    faults += "  - {t: " + std::to_string(t) + ", duration: 0.5, vehicle: " + vehicle +
+              ", kind: dropout, device: ctd}\n";
+  const fs::path scenario = dir.write(name + "-faults.yaml", faults);
   LaunchOptions o;
   o.name = name;
-  o.args = {
-      "--config",   config.string(),          "--speed",        std::to_string(speed),
-      "--duration", std::to_string(duration), "--json-summary", (dir / (name + ".json")).string()};
+  o.args = {"--config",       config.string(),
+            "--speed",        std::to_string(speed),
+            "--duration",     std::to_string(duration),
+            "--scenario",     scenario.string(),
+            "--json-summary", (dir / (name + ".json")).string()};
   return std::make_unique<DaemonProcess>(dir.path(), o);
 }
 

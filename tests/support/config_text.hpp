@@ -105,4 +105,33 @@ inline const char* const kShortScenario =
     "  - {t: 1.2, vehicle: lauv_1, fins_deg: [5, 0, -5, 0]}\n"
     "  - {t: 1.5, vehicle: lauv_1, thruster: 0.3}\n";
 
+// kShortScenario's commands and one fault of each kind (docs/faults.md),
+// all within its 2 s, some overlapping, some to the end of the run.
+inline const char* const kEveryFaultScenario =
+    "commands:\n"
+    "  - {t: 0.0, vehicle: lauv_1, thruster: 0.77}\n"
+    "  - {t: 0.5, vehicle: lauv_1, fins_deg: [0, 8, 0, 8]}\n"
+    "  - {t: 1.2, vehicle: lauv_1, fins_deg: [5, 0, -5, 0]}\n"
+    "  - {t: 1.5, vehicle: lauv_1, thruster: 0.3}\n"
+    "faults:\n"
+    "  - {t: 0.1, duration: 0.5, vehicle: lauv_1, kind: stuck, device: depth}\n"
+    "  - {t: 0.2, duration: 0.5, vehicle: lauv_1, kind: bias, device: imu, field: heading, "
+    "bias: 0.2}\n"
+    "  - {t: 0.3, vehicle: lauv_1, kind: drift, device: imu, field: angular_velocity, "
+    "element: 2, drift: 0.01}\n"
+    "  - {t: 0.4, duration: 1, vehicle: lauv_1, kind: noise, device: depth, sigma: 0.05}\n"
+    "  - {t: 0.5, duration: 1, vehicle: lauv_1, kind: spikes, device: imu, field: "
+    "specific_force, magnitude: 2, spike_rate: 5}\n"
+    "  - {t: 0.6, duration: 0.5, vehicle: lauv_1, kind: dropout, device: ctd}\n"
+    "  - {t: 0.7, duration: 0.5, vehicle: lauv_1, kind: delay, device: depth, delay: 0.25}\n"
+    "  - {t: 0.8, duration: 0.5, vehicle: lauv_1, kind: invalid, device: dvl}\n"
+    "  - {t: 0.0, duration: 1.5, vehicle: lauv_1, kind: no_fix, device: gps}\n"
+    "  - {t: 0.9, duration: 0.5, vehicle: lauv_1, kind: fin_stuck, fin: 1}\n"
+    "  - {t: 1.0, duration: 0.5, vehicle: lauv_1, kind: fin_range, fin: 0, max_angle_deg: 2}\n"
+    "  - {t: 1.1, duration: 0.5, vehicle: lauv_1, kind: fin_slow, fin: 2, max_rate_deg_s: 20}\n"
+    "  - {t: 0.2, duration: 0.5, vehicle: lauv_1, kind: thruster_efficiency, efficiency: 0.5}\n"
+    "  - {t: 0.8, duration: 0.3, vehicle: lauv_1, kind: thruster_stuck, rpm: 1000}\n"
+    "  - {t: 1.6, vehicle: lauv_1, kind: thruster_lost}\n"
+    "  - {t: 0.5, duration: 1, vehicle: lauv_1, kind: leak, leak_rate: 2}\n";
+
 }  // namespace lauv::test_support

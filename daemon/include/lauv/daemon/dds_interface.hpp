@@ -31,8 +31,8 @@ class DdsInterface {
   /// `loop_finished`, sleeping on `sink`'s marks (which must outlive this).
   void start(const std::atomic<bool>& loop_finished, QueueSink& sink);
   /// Supervisor thread: one DaemonTelemetry sample.
-  void publish_telemetry(const TelemetrySnapshot& t, std::int64_t ticks, std::int64_t sim_time_ns,
-                         bool degraded);
+  void publish_telemetry(const TelemetrySnapshot& t, std::int64_t ticks, int faults_active,
+                         std::int64_t sim_time_ns, bool degraded);
   /// True if the run must stop (a lock-step controller missed its timeout).
   bool stop_requested() const noexcept { return receiver_.stop_requested(); }
   bool lockstep_failed() const noexcept { return receiver_.lockstep_failed(); }

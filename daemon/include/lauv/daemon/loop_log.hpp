@@ -18,6 +18,7 @@ enum class LoopLogKind : std::uint8_t {
   kNonFiniteState,  // a = tick: the physics produced NaN/inf; the loop stopped
   kFailsafe,        // a = tick, b = vehicle: its actuator commands stopped, failsafe engaged
   kSamplesDropped,  // a = tick, b = driver samples dropped so far (publisher queue full)
+  kFault,           // a = tick, b = vehicle, c = fault id × 64 + kind × 2 + (1: started)
 };
 
 struct LoopLogEvent {

@@ -55,6 +55,7 @@ struct LoopControl {
   std::atomic<std::int64_t> ticks{0};  // heartbeat: ticks completed
   std::atomic<std::int64_t> trace_dropped{0};
   std::atomic<std::int64_t> samples_dropped{0};
+  std::atomic<int> faults_active{0};  // fault injection: faults active after the last tick
   /// Page faults and context switches of the loop thread after its first
   /// 100 ticks (warm-up) until the end; written once when the loop finishes.
   platform::ThreadRusage steady_rusage;

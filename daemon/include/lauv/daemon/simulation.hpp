@@ -2,10 +2,12 @@
 // always in the same order:
 //   1. the actuator commands whose sim time has come: scenario first (time,
 //      then file order), then those from the network through the actuator
-//      drivers (arrival order), then each driver's failsafe;
+//      drivers (arrival order), then each driver's failsafe, then what the
+//      active faults leave the actuators and the hull (vehicle_faults.hpp);
 //   2–3. actuator dynamics, hydrodynamic wrenches and one ODE step (model::World);
-//   4–5. sensor and actuator drivers sample and queue their outputs with
-//      their release time, then ground truth and the end-of-tick clock mark;
+//   4–5. the faults due start or end; sensor drivers sample (through their
+//      faults) and actuator drivers, and queue their outputs with their
+//      release time, then ground truth and the end-of-tick clock mark;
 //   6. the state of the tick is folded into the state hash.
 // The run mode only decides when step() is called. Sim time is tick × period
 // in integer nanoseconds, never read from a clock. No allocation in step().
@@ -21,6 +23,7 @@
 #include "lauv/drivers/actuator_command_event.hpp"
 #include "lauv/drivers/actuator_drivers.hpp"
 #include "lauv/drivers/outgoing_sample.hpp"
+#include "lauv/drivers/vehicle_faults.hpp"
 #include "lauv/drivers/vehicle_sensors.hpp"
 #include "lauv/model/world.hpp"
 
@@ -41,6 +44,7 @@ struct TruthSample {
 class Simulation {
  public:
   /// Builds the world from the configuration. `scenario` must outlive this.
+  /// Throws std::invalid_argument for a fault shorter than one tick.
   Simulation(const DaemonConfig& config, const Scenario& scenario);
   /// A temporary scenario would not outlive it (a fuzz harness did this).
   Simulation(const DaemonConfig& config, Scenario&& scenario) = delete;
@@ -75,6 +79,17 @@ class Simulation {
   const drivers::ActuatorDrivers& actuators(int vehicle) const {
     return actuators_[static_cast<std::size_t>(vehicle)];
   }
+  const drivers::VehicleFaults& faults(int vehicle) const {
+    return faults_[static_cast<std::size_t>(vehicle)];
+  }
+  /// Faults active now, over every vehicle.
+  int faults_active() const { return faults_active_; }
+  /// A fault that started or ended in the last step.
+  struct FaultEvent {
+    int vehicle = 0;
+    drivers::FaultChange change;
+  };
+  std::span<const FaultEvent> fault_events() const { return fault_events_; }
 
   /// The ground truth of `vehicle` now.
   TruthSample truth(int vehicle) const;
@@ -83,6 +98,7 @@ class Simulation {
   void apply(const ActuatorCommandEvent& e);
   void apply_external(const ActuatorCommandEvent& e, std::int64_t now_ns);
   void sample(drivers::SampleSink& sink);
+  void advance_faults(drivers::SampleSink& sink);
   void hash_state();
 
   std::int64_t period_ns_;
@@ -93,7 +109,11 @@ class Simulation {
   std::vector<std::string> names_;  // stable storage for the drivers' headers
   std::vector<drivers::ActuatorDrivers> actuators_;
   std::vector<drivers::VehicleSensors> sensors_;
-  std::vector<int> failsafes_;  // capacity: every vehicle, reserved at construction
+  std::vector<drivers::VehicleFaults> faults_;
+  bool faults_started_ = false;  // advance_faults() ran for t = 0
+  int faults_active_ = 0;
+  std::vector<FaultEvent> fault_events_;  // capacity reserved: no allocation in step()
+  std::vector<int> failsafes_;            // capacity: every vehicle, reserved at construction
   std::int64_t samples_refused_ = 0;
   StateHash hash_;
   std::int64_t commands_applied_ = 0;
