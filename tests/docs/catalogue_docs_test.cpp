@@ -1,7 +1,7 @@
-// docs/topics.md and docs/drivers.md describe the catalogue: every topic has
-// its row (name and IDL type), every device its section. A device added to
-// the catalogue (drivers/device_catalogue.hpp) fails here until it is
-// documented.
+// docs/topics.md, docs/drivers.md and docs/faults.md describe the catalogue:
+// every topic has its row (name and IDL type), every device its section and
+// its fault fields' row. A device added to the catalogue
+// (drivers/device_catalogue.hpp) fails here until it is documented.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "lauv/drivers/fault_targets.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 
 namespace lauv {
@@ -42,6 +43,24 @@ TEST(CatalogueDocs, EveryDeviceHasItsSectionInDriversMdAndItsFieldsInTopicsMd) {
         << "docs/drivers.md has no section ### ... " << heading;
     EXPECT_NE(topics.find("\n`" + short_type + "`"), std::string::npos)
         << "docs/topics.md has no field table of `" << short_type << "`";
+  });
+}
+
+TEST(CatalogueDocs, EveryDevicesFaultFieldsAreTheRowOfFaultsMd) {
+  const std::string faults = doc("faults.md");
+  ASSERT_FALSE(faults.empty());
+  drivers::for_each_type(drivers::Devices{}, [&]<class D>(std::type_identity<D>) {
+    // "| `depth` | `depth` m, `pressure` Pa |": each field, its length, its unit.
+    std::string row = std::string("| `") + D::name + "` | ";
+    const drivers::FaultTargets& t = drivers::fault_targets(drivers::stream_id<typename D::Message>);
+    for (std::size_t i = 0; i < t.fields.size(); ++i) {
+      const drivers::FaultField& f = t.fields[i];
+      row += (i ? ", `" : "`") + std::string(f.name) +
+             (f.count > 1 ? "[" + std::to_string(f.count) + "]" : "") + "`" +
+             (*f.unit ? " " + std::string(f.unit) : "");
+    }
+    row += " |";
+    EXPECT_NE(faults.find(row), std::string::npos) << "docs/faults.md has no row\n" << row;
   });
 }
 
