@@ -3,6 +3,7 @@ find_package(spdlog REQUIRED)
 
 add_library(lauv_daemon
   src/daemon_config.cpp
+  src/fault_request.cpp
   src/scenario.cpp
   src/simulation.cpp
   src/lockstep_gate.cpp

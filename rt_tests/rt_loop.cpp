@@ -122,6 +122,7 @@ int main(int argc, char** argv) {
   daemon::Scenario scenario;
   platform::SpscQueue<daemon::TickSample> samples(1 << 16);
   platform::SpscQueue<drivers::ActuatorCommandEvent> commands(1024);
+  platform::SpscQueue<daemon::FaultOrder> fault_orders(16);  // none: rt_tests command no faults
   platform::SpscQueue<drivers::OutgoingSample> outgoing(1 << 15);
   daemon::LoopLog loop_log;
   daemon::LockstepGate gate;
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<daemon::DdsInterface> dds;
   try {
     sim = std::make_unique<daemon::Simulation>(config, scenario);
-    dds = std::make_unique<daemon::DdsInterface>(config, outgoing, commands, &gate);
+    dds = std::make_unique<daemon::DdsInterface>(config, outgoing, commands, fault_orders, &gate);
   } catch (const dds::DdsError& e) {
     std::fprintf(stderr, "lauvsim-rt-loop: cannot start: %s\n", e.what());
     return cli::kExitUnavailable;

@@ -2,9 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <string_view>
 
 #include "lauv/drivers/command_check.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
@@ -87,12 +89,15 @@ class CommandReceiver::RejectionLog {
 
 CommandReceiver::CommandReceiver(const dds::Participant& participant, const DaemonConfig& config,
                                  platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
+                                 platform::SpscQueue<FaultOrder>& fault_orders,
                                  CommandCounters* counters, LockstepGate* gate)
     : config_(config),
       commands_(commands),
       counters_(counters),
       gate_(gate),
       acks_(participant, drivers::topic::kLockstepAck, dds::StreamKind::kProtocol),
+      fault_orders_(fault_orders),
+      faults_(participant, drivers::topic::kFault, dds::StreamKind::kProtocol),
       waitset_(participant),
       rejections_(std::make_unique<RejectionLog>()) {
   for (const VehicleConfig& v : config.vehicles) {
@@ -115,6 +120,7 @@ CommandReceiver::CommandReceiver(const dds::Participant& participant, const Daem
     }
   }
   waitset_.attach(acks_.handle());
+  waitset_.attach(faults_.handle());
   if (config.mode == RunMode::kLockstep) {
     lockstep_ = std::make_unique<LockstepCoordinator>(
         config.lockstep.controllers, config.lockstep.tick_timeout, config.lockstep.start_timeout);
@@ -227,6 +233,31 @@ void CommandReceiver::take_commands(platform::MonotonicTime now) {
   }
 }
 
+void CommandReceiver::take_faults() {
+  lauv_msg_FaultCommand c[8];
+  for (int n; (n = faults_.take(c)) > 0;)
+    for (int i = 0; i < n; ++i)
+      on_fault(c[i]);
+}
+
+void CommandReceiver::on_fault(const lauv_msg_FaultCommand& c) {
+  auto refuse = [&](const std::string& why) {
+    const std::uint64_t n = faults_rejected_.fetch_add(1) + 1;
+    if (n <= 20 || n % 1000 == 0)
+      spdlog::warn("{}: fault command refused ({} so far): {}", drivers::topic::kFault, n, why);
+  };
+  FaultOrder order;
+  if (const std::string problem = fault_order_of(c, config_.vehicles, order); !problem.empty())
+    return refuse(problem);
+  if (!fault_orders_.try_push(order))
+    return refuse("the loop's fault queue is full");
+  const std::string& vehicle = config_.vehicles[static_cast<std::size_t>(order.spec.vehicle)].name;
+  spdlog::info("{}: {} {} taken, from the next tick", drivers::topic::kFault, vehicle,
+               order.clear ? "end of fault " + std::to_string(order.clear_id)
+                           : std::string(drivers::fault_kind_name(order.spec.kind)) + " on " +
+                                 drivers::fault_target_name(order.spec));
+}
+
 void CommandReceiver::take_acks(platform::MonotonicTime now) {
   lauv_msg_LockstepAck a[16];
   for (int n; (n = acks_.take(a)) > 0;) {
@@ -294,6 +325,7 @@ void CommandReceiver::run() {
     waitset_.wait(kWait);
     const auto now = platform::MonotonicClock::now();
     take_commands(now);  // before the acknowledgements that may name them
+    take_faults();
     take_acks(now);
     if (lockstep_)
       supervise_lockstep(now);

@@ -37,6 +37,7 @@ using platform::MonotonicClock;
 constexpr std::size_t kSampleQueue = 1 << 16;
 constexpr std::size_t kTruthQueue = 1 << 16;
 constexpr std::size_t kCommandQueue = 1024;
+constexpr std::size_t kFaultOrderQueue = 256;  // lauvsim/fault commands waiting for the loop
 constexpr std::size_t kOutgoingQueue = 1 << 15;
 
 // --- the configuration -------------------------------------------------------
@@ -135,6 +136,7 @@ struct RunResources {
   platform::SpscQueue<TickSample> samples{kSampleQueue};
   std::unique_ptr<platform::SpscQueue<TruthSample>> truth;  // with --trace
   platform::SpscQueue<ActuatorCommandEvent> commands{kCommandQueue};
+  platform::SpscQueue<FaultOrder> fault_orders{kFaultOrderQueue};
   LoopLog loop_log;
   LockstepGate gate;
   LoopControl control;
@@ -212,7 +214,8 @@ std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Sc
   try {
     r.outgoing = std::make_unique<platform::SpscQueue<drivers::OutgoingSample>>(kOutgoingQueue);
     r.outgoing_sink = std::make_unique<QueueSink>(*r.outgoing, config.mode != RunMode::kRealtime);
-    r.dds = std::make_unique<DdsInterface>(config, *r.outgoing, r.commands, &r.gate);
+    r.dds =
+        std::make_unique<DdsInterface>(config, *r.outgoing, r.commands, r.fault_orders, &r.gate);
   } catch (const std::exception& e) {
     spdlog::critical("cannot start the DDS side (domain {}): {}", config.dds.domain, e.what());
     return kExitUnavailable;
@@ -306,7 +309,7 @@ int run(const DaemonConfig& config, const DaemonOptions& options, RunResources& 
       config.mode == RunMode::kRealtime && config.loop.realtime == RealtimeRequirement::kRequired;
   LoopRunner runner(config, *r.sim, r.control,
                     LoopChannels{&r.samples, r.truth.get(), &r.commands, &r.loop_log, &r.gate,
-                                 r.outgoing_sink.get()},
+                                 r.outgoing_sink.get(), &r.fault_orders},
                     max_ticks_of(config));
   OutputPump pump(r.loop_log, r.truth.get(), r.trace.get(), r.control, config);
   std::thread output([&pump] {

@@ -29,12 +29,12 @@ dds::DomainConfig domain_of(const DaemonConfig& c) {
 DdsInterface::DdsInterface(const DaemonConfig& config,
                            platform::SpscQueue<drivers::OutgoingSample>& outgoing,
                            platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
-                           LockstepGate* gate)
+                           platform::SpscQueue<FaultOrder>& fault_orders, LockstepGate* gate)
     : config_(config),
       participant_(domain_of(config)),
       counters_(std::make_unique<CommandCounters[]>(config.vehicles.size())),
       publisher_(participant_, config, outgoing, counters_.get()),
-      receiver_(participant_, config, commands, counters_.get(), gate),
+      receiver_(participant_, config, commands, fault_orders, counters_.get(), gate),
       telemetry_(participant_, drivers::topic::kTelemetry, dds::StreamKind::kLatched) {}
 
 DdsInterface::~DdsInterface() {
@@ -89,6 +89,7 @@ void DdsInterface::publish_telemetry(const TelemetrySnapshot& t, std::int64_t ti
   m.commands_rejected = commands_rejected();
   m.degraded = degraded;
   m.faults_active = static_cast<std::uint32_t>(faults_active);
+  m.fault_commands_rejected = receiver_.fault_commands_rejected();
   telemetry_.write(m);
 }
 

@@ -15,6 +15,7 @@ namespace lauv::daemon {
 namespace {
 
 constexpr std::size_t kMaxCommandsPerTick = 64;
+constexpr int kMaxFaultOrdersPerTick = 8;  // the rest wait for the next tick
 constexpr std::int64_t kWarmupTicks = 100;
 
 void sleep_briefly() noexcept {
@@ -108,6 +109,14 @@ void LoopRunner::run_tick(const TickSample& pacing) noexcept {
   if (ch_.commands) {
     while (n < external.size() && ch_.commands->try_pop(external[n]))
       ++n;
+  }
+  if (ch_.faults) {
+    FaultOrder order;
+    for (int k = 0; k < kMaxFaultOrdersPerTick && ch_.faults->try_pop(order); ++k) {
+      if (!sim_.order_fault(order))
+        ch_.log->push({LoopLogKind::kFaultRefused, sim_.tick(), order.spec.vehicle,
+                       order.clear ? static_cast<std::int64_t>(order.clear_id) : -1});
+    }
   }
   sim_.step({external.data(), n}, ch_.outgoing);
   publish_truth();

@@ -4,9 +4,19 @@
 
 #include <thread>
 
-#include "lauv/drivers/fault.hpp"
+#include "lauv/drivers/vehicle_faults.hpp"
 
 namespace lauv::daemon {
+
+namespace {
+
+std::string vehicle_name(const std::vector<VehicleConfig>& vehicles, std::int64_t index) {
+  return index >= 0 && static_cast<std::size_t>(index) < vehicles.size()
+             ? vehicles[static_cast<std::size_t>(index)].name
+             : std::to_string(index);
+}
+
+}  // namespace
 
 void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns,
                     const std::vector<VehicleConfig>& vehicles) {
@@ -31,20 +41,22 @@ void log_loop_event(const LoopLogEvent& e, std::int64_t period_ns,
       spdlog::warn(
           "{}: actuator commands stopped at t={:.2f}s: failsafe engaged (thrust 0, fins "
           "neutral) until the next command",
-          e.b >= 0 && static_cast<std::size_t>(e.b) < vehicles.size()
-              ? vehicles[static_cast<std::size_t>(e.b)].name
-              : std::to_string(e.b),
-          t);
+          vehicle_name(vehicles, e.b), t);
       break;
     case LoopLogKind::kFault: {
       const auto kind = static_cast<drivers::FaultKind>((e.c % 64) / 2);
-      spdlog::warn("{}: fault {} ({}) {} at t={:.2f}s",
-                   e.b >= 0 && static_cast<std::size_t>(e.b) < vehicles.size()
-                       ? vehicles[static_cast<std::size_t>(e.b)].name
-                       : std::to_string(e.b),
-                   e.c / 64, drivers::fault_kind_name(kind), e.c % 2 ? "started" : "ended", t);
+      spdlog::warn("{}: fault {} ({}) {} at t={:.2f}s", vehicle_name(vehicles, e.b), e.c / 64,
+                   drivers::fault_kind_name(kind), e.c % 2 ? "started" : "ended", t);
       break;
     }
+    case LoopLogKind::kFaultRefused:
+      if (e.c >= 0)
+        spdlog::warn("{}: fault command refused at t={:.2f}s: no fault {} acting or to come",
+                     vehicle_name(vehicles, e.b), t, e.c);
+      else
+        spdlog::warn("{}: fault command refused at t={:.2f}s: {} commanded faults already",
+                     vehicle_name(vehicles, e.b), t, drivers::VehicleFaults::kCommandedCapacity);
+      break;
     case LoopLogKind::kSamplesDropped:
       spdlog::error("tick {}: the DDS publisher queue is full: {} driver sample(s) dropped so far",
                     e.a, e.b);

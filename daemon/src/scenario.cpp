@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string_view>
 
-#include "lauv/drivers/fault_targets.hpp"
+#include "lauv/daemon/fault_request.hpp"
 #include "lauv/model/config_reader.hpp"
 #include "lauv/model/config_validator.hpp"
 
@@ -57,35 +59,32 @@ std::vector<ActuatorCommandEvent> events_of(const ScenarioFile& file,
   return events;
 }
 
-// The file's keys for a fault's parameters, and which kind takes each: its
-// value, or (spike_rate) its rate.
-struct ParameterKey {
+// Where each of drivers::fault_parameters() is in the file's struct.
+struct ParameterMember {
   const char* key;
   std::optional<double> ScenarioFault::*member;
-  drivers::FaultKind kind;
-  bool is_rate = false;
-  bool optional = false;  // the kind has a default for it
 };
-constexpr ParameterKey kParameterKeys[] = {
-    {"bias", &ScenarioFault::bias, lauv_msg_FAULT_BIAS},
-    {"drift", &ScenarioFault::drift, lauv_msg_FAULT_DRIFT},
-    {"sigma", &ScenarioFault::sigma, lauv_msg_FAULT_NOISE},
-    {"magnitude", &ScenarioFault::magnitude, lauv_msg_FAULT_SPIKES},
-    {"spike_rate", &ScenarioFault::spike_rate, lauv_msg_FAULT_SPIKES, true},
-    {"delay", &ScenarioFault::delay, lauv_msg_FAULT_DELAY},
-    {"angle_deg", &ScenarioFault::angle, lauv_msg_FAULT_FIN_STUCK, false, true},
-    {"max_angle_deg", &ScenarioFault::max_angle, lauv_msg_FAULT_FIN_RANGE},
-    {"max_rate_deg_s", &ScenarioFault::max_rate, lauv_msg_FAULT_FIN_SLOW},
-    {"efficiency", &ScenarioFault::efficiency, lauv_msg_FAULT_THRUSTER_EFFICIENCY},
-    {"rpm", &ScenarioFault::rpm, lauv_msg_FAULT_THRUSTER_STUCK, false, true},
-    {"leak_rate", &ScenarioFault::leak_rate, lauv_msg_FAULT_LEAK},
+constexpr ParameterMember kParameterMembers[] = {
+    {"bias", &ScenarioFault::bias},
+    {"drift", &ScenarioFault::drift},
+    {"sigma", &ScenarioFault::sigma},
+    {"magnitude", &ScenarioFault::magnitude},
+    {"spike_rate", &ScenarioFault::spike_rate},
+    {"delay", &ScenarioFault::delay},
+    {"angle_deg", &ScenarioFault::angle},
+    {"max_angle_deg", &ScenarioFault::max_angle},
+    {"max_rate_deg_s", &ScenarioFault::max_rate},
+    {"efficiency", &ScenarioFault::efficiency},
+    {"rpm", &ScenarioFault::rpm},
+    {"leak_rate", &ScenarioFault::leak_rate},
 };
 
-std::string field_names(const drivers::FaultTargets& t) {
-  std::string names;
-  for (const drivers::FaultField& f : t.fields)
-    names += (names.empty() ? "" : ", ") + std::string(f.name);
-  return names;
+const std::optional<double>& parameter(const ScenarioFault& f, const char* key) {
+  for (const ParameterMember& m : kParameterMembers) {
+    if (std::string_view(key) == m.key)
+      return f.*(m.member);
+  }
+  throw std::logic_error(std::string("a fault parameter without its key in ScenarioFault: ") + key);
 }
 
 std::vector<drivers::FaultSpec> faults_of(const ScenarioFile& file,
@@ -99,67 +98,39 @@ std::vector<drivers::FaultSpec> faults_of(const ScenarioFile& file,
       throw model::ConfigFileError(origin.file, origin.line(entry + "." + key), entry + "." + key,
                                    problem);
     };
-    const char* kind = drivers::fault_kind_name(f.kind);
-    const auto it = std::find_if(vehicles.begin(), vehicles.end(),
-                                 [&](const VehicleConfig& v) { return v.name == f.vehicle; });
-    if (it == vehicles.end())
-      fail("vehicle", "no vehicle named '" + f.vehicle + "' in the configuration");
-    drivers::FaultSpec spec;
-    spec.id = static_cast<std::uint32_t>(i);
-    spec.vehicle = static_cast<int>(it - vehicles.begin());
-    spec.kind = f.kind;
-    spec.start_ns = std::llround(f.t * 1e9);
-    spec.end_ns = f.duration ? std::llround((f.t + *f.duration) * 1e9) : -1;
-    if (drivers::is_sensor_fault(f.kind)) {
-      if (f.device.empty())
-        fail("kind", std::string(kind) + " is a sensor fault: it needs a device");
-      const drivers::FaultTargets* targets = drivers::fault_targets(f.device);
-      if (targets == nullptr)
-        fail("device", "no device named '" + f.device + "' in the catalogue");
-      spec.stream = targets->stream;
-      if (!it->devices.carries(spec.stream))
-        fail("device", "vehicle '" + f.vehicle + "' carries no " + f.device +
-                           " (its device file has no such section)");
-      const bool per_field = f.kind == lauv_msg_FAULT_BIAS || f.kind == lauv_msg_FAULT_DRIFT ||
-                             f.kind == lauv_msg_FAULT_NOISE || f.kind == lauv_msg_FAULT_SPIKES;
-      if (!f.field.empty()) {
-        if (!per_field)
-          fail("field", std::string(kind) + " acts on the whole sample: it takes no field");
-        spec.field = targets->field_index(f.field);
-        if (spec.field < 0)
-          fail("field",
-               f.device + " has no field '" + f.field + "' (it has " + field_names(*targets) + ")");
-      } else if (per_field) {
-        spec.field = 0;
-      }
-      spec.element = f.element;
-    } else if (!f.device.empty()) {
-      fail("device", std::string(kind) + " is an actuator fault: it takes no device");
-    } else if (!f.field.empty()) {
-      fail("field", std::string(kind) + " is an actuator fault: it takes no field");
-    }
-    spec.fin = f.fin;
-    for (const ParameterKey& p : kParameterKeys) {
-      const std::optional<double>& given = f.*(p.member);
+    const std::string kind = drivers::fault_kind_name(f.kind);
+    FaultRequest r;
+    r.vehicle = f.vehicle;
+    r.kind = f.kind;
+    r.device = f.device;
+    r.field = f.field;
+    r.element = f.element;
+    r.fin = f.fin;
+    r.start_ns = std::llround(f.t * 1e9);
+    r.end_ns = f.duration ? std::llround((f.t + *f.duration) * 1e9) : -1;
+    // The file stores SI already (its Field scale): no parameter scale here.
+    for (const drivers::FaultParameter& p : drivers::fault_parameters()) {
+      const std::optional<double>& given = parameter(f, p.key);
       if (p.kind != f.kind) {
         if (given)
-          fail(p.key, std::string("is not a parameter of ") + kind);
+          fail(p.key, "is not a parameter of " + kind);
         continue;
       }
       if (!given && !p.optional)
-        fail("kind", std::string(kind) + " needs " + p.key);
+        fail("kind", kind + " needs " + p.key);
       if (!given)
         continue;
       if (p.is_rate) {
-        spec.rate = *given;
+        r.rate = *given;
       } else {
-        spec.has_value = true;
-        spec.value = *given;
+        r.has_value = true;
+        r.value = *given;
       }
     }
-    const std::string problem = drivers::fault_problem(spec, it->params);
-    if (!problem.empty())
-      fail("kind", problem);
+    drivers::FaultSpec spec;
+    spec.id = static_cast<std::uint32_t>(i);
+    if (const FaultRequestProblem problem = resolve_fault(r, vehicles, spec))
+      fail(problem.key, problem.problem);
     faults.push_back(spec);
   }
   return faults;

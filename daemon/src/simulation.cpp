@@ -78,7 +78,10 @@ Simulation::Simulation(const DaemonConfig& config, const Scenario& scenario)
   actuators_.reserve(config.vehicles.size());
   failsafes_.reserve(config.vehicles.size());
   faults_.reserve(config.vehicles.size());
-  fault_events_.reserve(2 * scenario.faults().size());  // the first step advances twice
+  // The first step advances twice; a commanded fault may come for every vehicle.
+  fault_events_.reserve(2 * (scenario.faults().size() +
+                             config.vehicles.size() * drivers::VehicleFaults::kCommandedCapacity));
+  next_fault_id_ = static_cast<std::uint32_t>(scenario.faults().size());
   for (const VehicleConfig& v : config.vehicles) {
     names_.push_back(v.name);
     faults_.emplace_back(faults_of(scenario, static_cast<int>(faults_.size()), period_ns_),
@@ -152,6 +155,24 @@ void Simulation::step(std::span<const ActuatorCommandEvent> external, drivers::S
   }
   sample(sink ? *sink : discard);
   hash_state();
+}
+
+bool Simulation::order_fault(const FaultOrder& order) noexcept {
+  const int v = order.spec.vehicle;
+  if (v < 0 || v >= world_.vehicle_count())
+    return false;
+  drivers::VehicleFaults& faults = faults_[static_cast<std::size_t>(v)];
+  const std::int64_t next_tick = sim_time_ns() + period_ns_;
+  if (order.clear)
+    return faults.end(order.clear_id, next_tick);
+  drivers::FaultSpec f = order.spec;
+  f.id = next_fault_id_;
+  f.start_ns = next_tick;
+  f.end_ns = order.duration_ns > 0 ? next_tick + order.duration_ns : -1;
+  if (!faults.add(f))
+    return false;
+  ++next_fault_id_;
+  return true;
 }
 
 void Simulation::advance_faults(drivers::SampleSink& sink) {

@@ -16,6 +16,35 @@ const char* fault_kind_name(FaultKind kind) noexcept {
   return "?";
 }
 
+std::span<const FaultParameter> fault_parameters() noexcept {
+  static constexpr double kDeg = M_PI / 180.0;
+  static constexpr FaultParameter kParameters[] = {
+      {"bias", lauv_msg_FAULT_BIAS, false, false, 1.0, "bias: added to the field, its unit"},
+      {"drift", lauv_msg_FAULT_DRIFT, false, false, 1.0, "drift: added per second, field unit/s"},
+      {"sigma", lauv_msg_FAULT_NOISE, false, false, 1.0, "noise: sigma, the field's unit"},
+      {"magnitude", lauv_msg_FAULT_SPIKES, false, false, 1.0, "spikes: +- this, the field's unit"},
+      {"spike_rate", lauv_msg_FAULT_SPIKES, true, false, 1.0, "spikes: outliers per second, Hz"},
+      {"delay", lauv_msg_FAULT_DELAY, false, false, 1.0, "delay: extra latency, s"},
+      {"angle_deg", lauv_msg_FAULT_FIN_STUCK, false, true, kDeg,
+       "fin_stuck: the angle it holds, deg (default: where it is)"},
+      {"max_angle_deg", lauv_msg_FAULT_FIN_RANGE, false, false, kDeg,
+       "fin_range: the range left, +- deg"},
+      {"max_rate_deg_s", lauv_msg_FAULT_FIN_SLOW, false, false, kDeg,
+       "fin_slow: the rate left, deg/s"},
+      {"efficiency", lauv_msg_FAULT_THRUSTER_EFFICIENCY, false, false, 1.0,
+       "thruster_efficiency: thrust x this, [0, 1)"},
+      {"rpm", lauv_msg_FAULT_THRUSTER_STUCK, false, true, 1.0,
+       "thruster_stuck: the rpm held (default: its rpm)"},
+      {"leak_rate", lauv_msg_FAULT_LEAK, false, false, 1.0, "leak: buoyancy lost, N/s"},
+  };
+  return kParameters;
+}
+
+bool acts_on_a_field(FaultKind kind) noexcept {
+  return kind == lauv_msg_FAULT_BIAS || kind == lauv_msg_FAULT_DRIFT ||
+         kind == lauv_msg_FAULT_NOISE || kind == lauv_msg_FAULT_SPIKES;
+}
+
 bool is_sensor_fault(FaultKind kind) noexcept {
   return kind <= lauv_msg_FAULT_NO_FIX;
 }
@@ -75,8 +104,7 @@ std::string sensor_problem(const FaultSpec& f) {
     return "a sensor fault needs a device of the catalogue";
   if (f.fin >= 0)
     return "a sensor fault has no fin";
-  const bool per_field = f.kind == lauv_msg_FAULT_BIAS || f.kind == lauv_msg_FAULT_DRIFT ||
-                         f.kind == lauv_msg_FAULT_NOISE || f.kind == lauv_msg_FAULT_SPIKES;
+  const bool per_field = acts_on_a_field(f.kind);
   if (!per_field && (f.field >= 0 || f.element >= 0))
     return std::string(fault_kind_name(f.kind)) + " acts on the whole sample: it takes no field";
   if (per_field) {

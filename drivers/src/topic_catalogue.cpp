@@ -40,6 +40,10 @@ std::vector<dds::TopicSpec> make_catalogue() {
                                             Direction::kDaemonSubscribes, false));
   c.push_back(checked<lauv_msg_DaemonTelemetry>(topic::kTelemetry, StreamKind::kLatched,
                                                 Direction::kDaemonPublishes, false));
+  // Protocol: none lost, and volatile, so that a daemon started later does
+  // not act on faults commanded to an earlier one.
+  c.push_back(checked<lauv_msg_FaultCommand>(topic::kFault, StreamKind::kProtocol,
+                                             Direction::kDaemonSubscribes, false));
   c.push_back(checked<lauv_msg_Abort>(topic::kAbort, StreamKind::kLatched,
                                       Direction::kDaemonSubscribes, true));
   return c;

@@ -1,13 +1,13 @@
 #include "lauv/drivers/vehicle_faults.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/drivers/fault_targets.hpp"
-#include "lauv/drivers/sampled_sensor.hpp"
 
 namespace lauv::drivers {
 namespace {
@@ -29,23 +29,52 @@ void write_double(unsigned char* p, double v) noexcept {
   std::memcpy(p, &v, sizeof v);
 }
 
+// The seed of "<vehicle>/fault<id>" (as sensor_stream_seed() names streams),
+// without allocating: a fault commanded at run time is added on the loop thread.
+std::uint64_t fault_seed(std::uint64_t master, const char* vehicle, std::uint32_t id) noexcept {
+  char name[64];
+  const std::size_t n = std::min(std::strlen(vehicle), sizeof name - 20);
+  std::memcpy(name, vehicle, n);
+  std::memcpy(name + n, "/fault", 6);
+  char* end = std::to_chars(name + n + 6, name + sizeof name - 1, id).ptr;
+  *end = '\0';
+  return model::RandomStream::derive_seed(master, model::RandomStream::hash_name(name));
+}
+
 }  // namespace
 
 VehicleFaults::VehicleFaults(std::vector<FaultSpec> faults, int vehicle, const char* vehicle_name,
                              std::uint64_t master_seed)
-    : vehicle_(vehicle), name_(vehicle_name) {
-  faults_.reserve(faults.size());
-  changes_.reserve(faults.size());
-  bool stuck = false;
-  for (const FaultSpec& f : faults) {
-    const std::string seed_name = "fault" + std::to_string(f.id);
-    faults_.push_back({f, model::RandomStream(sensor_stream_seed(master_seed, name_, seed_name))});
-    stuck = stuck || f.kind == lauv_msg_FAULT_STUCK;
+    : vehicle_(vehicle), name_(vehicle_name), master_seed_(master_seed) {
+  faults_.reserve(faults.size() + kCommandedCapacity);
+  changes_.reserve(faults_.capacity());
+  for (const FaultSpec& f : faults)
+    faults_.push_back({f, model::RandomStream(fault_seed(master_seed, name_, f.id))});
+  // A stuck fault repeats its stream's last sample; one may come at run time.
+  last_.resize(kStreamCount);
+  have_last_.assign(kStreamCount, false);
+}
+
+bool VehicleFaults::add(const FaultSpec& f) noexcept {
+  if (faults_.size() == faults_.capacity())
+    return false;
+  faults_.push_back({f, model::RandomStream(fault_seed(master_seed_, name_, f.id))});
+  return true;
+}
+
+bool VehicleFaults::end(std::uint32_t id, std::int64_t t_ns) noexcept {
+  for (Fault& f : faults_) {
+    if (f.spec.id != id || f.ended)
+      continue;
+    if (f.spec.end_ns >= 0 && f.spec.end_ns <= t_ns)
+      return false;  // ends by then anyway
+    if (!f.active && t_ns <= f.spec.start_ns)
+      f.ended = true;  // ended before it began: never acts, nothing to announce
+    else
+      f.spec.end_ns = t_ns;
+    return true;
   }
-  if (stuck) {
-    last_.resize(kStreamCount);
-    have_last_.assign(kStreamCount, false);
-  }
+  return false;
 }
 
 void VehicleFaults::change(Fault& f, bool active, std::int64_t t_ns, const model::ActuatorState& a,
@@ -204,7 +233,7 @@ bool VehicleFaults::apply(OutgoingSample& s) noexcept {
         break;
     }
   }
-  if (!last_.empty() && (!stuck || !have_last_[s.stream])) {
+  if (!stuck || !have_last_[s.stream]) {
     last_[s.stream] = s;
     have_last_[s.stream] = true;
   }

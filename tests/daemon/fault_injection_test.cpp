@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "config_text.hpp"
+#include "lauv/daemon/fault_request.hpp"
 #include "lauv/daemon/simulation.hpp"
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/model/yaml_reader.hpp"
@@ -265,6 +267,8 @@ TEST_F(FaultFile, EachMistakeIsRefusedAtItsKey) {
   }
   EXPECT_EQ(error_of("{t: 1, vehicle: lauv_1, kind: bias, device: imu, bias: 1}"), "")
       << "the control case is accepted";
+  EXPECT_EQ(error_of("{t: 1, vehicle: lauv_1, kind: bias, device: imu, element: -1, bias: 1}"), "")
+      << "-1 (all elements) may be written: a negative whole number is read as itself";
 }
 
 TEST_F(FaultFile, AFaultOverBeforeTheNextTickIsRefusedWhenTheWorldIsBuilt) {
@@ -277,6 +281,99 @@ TEST_F(FaultFile, AFaultOverBeforeTheNextTickIsRefusedWhenTheWorldIsBuilt) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("never act"), std::string::npos) << e.what();
   }
+}
+
+// Faults commanded at run time (lauvsim/fault): resolved by fault_order_of,
+// ordered into the Simulation between ticks.
+class CommandedFault : public FaultInjection {
+ protected:
+  static lauv_msg_FaultCommand command(drivers::FaultKind kind, const char* device = "") {
+    lauv_msg_FaultCommand c{};
+    std::strcpy(c.header.vehicle, "lauv_1");
+    c.kind = kind;
+    std::strcpy(c.device, device);
+    c.element = -1;
+    c.fin = -1;
+    c.clear_id = -1;
+    return c;
+  }
+};
+
+TEST_F(CommandedFault, ActsFromTheNextTickForItsDurationAndIsAnnouncedAtBothEnds) {
+  scenario_ = Scenario::parse(kDive, "s.yaml", config_.vehicles);
+  Simulation sim(config_, scenario_);
+  Capture c;
+  while (sim.tick() < 100)
+    sim.step({}, &c);
+  lauv_msg_FaultCommand cmd = command(lauv_msg_FAULT_DROPOUT, "imu");
+  cmd.duration = 0.5;
+  FaultOrder order;
+  ASSERT_EQ(fault_order_of(cmd, config_.vehicles, order), "");
+  ASSERT_TRUE(sim.order_fault(order));
+  while (sim.tick() < 200)
+    sim.step({}, &c);
+  const auto events = c.of<lauv_msg_FaultState>();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(time_of(events[0]), 1010 * kMs) << "the next tick boundary after it was taken";
+  EXPECT_EQ(time_of(events[1]), 1510 * kMs);
+  EXPECT_EQ(events[0].as<lauv_msg_FaultState>().id, 0u);
+  for (const OutgoingSample& s : c.of<lauv_msg_Imu>())
+    EXPECT_FALSE(within(s, 1010, 1510)) << time_of(s);
+}
+
+TEST_F(CommandedFault, ClearEndsOneAndAnUnknownIdIsRefused) {
+  scenario_ = Scenario::parse(kDive, "s.yaml", config_.vehicles);
+  Simulation sim(config_, scenario_);
+  Capture c;
+  lauv_msg_FaultCommand cmd = command(lauv_msg_FAULT_FIN_STUCK);
+  cmd.fin = 1;
+  FaultOrder order;
+  ASSERT_EQ(fault_order_of(cmd, config_.vehicles, order), "");
+  ASSERT_TRUE(sim.order_fault(order));
+  while (sim.tick() < 50)
+    sim.step({}, &c);
+  EXPECT_EQ(sim.faults_active(), 1);
+  lauv_msg_FaultCommand clear = command(lauv_msg_FAULT_STUCK);
+  clear.clear_id = 0;
+  ASSERT_EQ(fault_order_of(clear, config_.vehicles, order), "");
+  ASSERT_TRUE(sim.order_fault(order));
+  sim.step({}, &c);
+  EXPECT_EQ(sim.faults_active(), 0);
+  EXPECT_FALSE(sim.order_fault(order)) << "it has ended already";
+  clear.clear_id = 7;
+  ASSERT_EQ(fault_order_of(clear, config_.vehicles, order), "");
+  EXPECT_FALSE(sim.order_fault(order)) << "there is no fault 7";
+}
+
+TEST_F(CommandedFault, AVehicleHasRoomForSixtyFourThenRefuses) {
+  scenario_ = Scenario::parse(kDive, "s.yaml", config_.vehicles);
+  Simulation sim(config_, scenario_);
+  FaultOrder order;
+  ASSERT_EQ(fault_order_of(command(lauv_msg_FAULT_THRUSTER_LOST), config_.vehicles, order), "");
+  for (std::size_t i = 0; i < drivers::VehicleFaults::kCommandedCapacity; ++i)
+    ASSERT_TRUE(sim.order_fault(order)) << i;
+  EXPECT_FALSE(sim.order_fault(order));
+  sim.step();  // and the loop goes on
+  EXPECT_EQ(sim.faults_active(), 64);
+}
+
+TEST_F(CommandedFault, WhatTheReceiverRefusesSaysWhy) {
+  FaultOrder order;
+  lauv_msg_FaultCommand c = command(lauv_msg_FAULT_DROPOUT, "depth");
+  std::strcpy(c.header.vehicle, "lauv_9");
+  EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("lauv_9"), std::string::npos);
+  c = command(lauv_msg_FAULT_DROPOUT, "depth");
+  c.duration = std::nan("");
+  EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("duration"), std::string::npos);
+  c = command(static_cast<drivers::FaultKind>(99), "depth");
+  EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("not a FaultKind"), std::string::npos);
+  c = command(lauv_msg_FAULT_BIAS, "depth");
+  EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("needs its parameter"),
+            std::string::npos);
+  c.has_value = true;
+  c.value = 0.5;
+  EXPECT_EQ(fault_order_of(c, config_.vehicles, order), "");
+  EXPECT_EQ(order.spec.field, 0) << "the device's first field";
 }
 
 }  // namespace

@@ -361,6 +361,75 @@ TEST_F(LauvsimdDds, BadCommandsAreRejectedAndCountedWhileTheDaemonRuns) {
   EXPECT_LE(lines, 12u) << err;  // not one per command of the flood
 }
 
+// Faults commanded at run time on lauvsim/fault (docs/faults.md): one acts
+// from the next tick for its duration and is announced at both ends; one
+// the daemon refuses is counted in the telemetry and announced never.
+TEST_F(LauvsimdDds, ACommandedFaultActsForItsDurationAndABadOneIsRefusedAndCounted) {
+  constexpr int kDomain = 229;
+  dds::Participant p(test_domain(kDomain));
+  Collector<lauv_msg_DepthSensor> depth(p, "lauv_1/depth");
+  Collector<lauv_msg_FaultState> faults(p, "lauv_1/faults", dds::StreamKind::kEvent);
+  Collector<lauv_msg_DaemonTelemetry> telemetry(p, "lauvsim/telemetry", dds::StreamKind::kLatched);
+  dds::Writer<lauv_msg_FaultCommand> command(p, "lauvsim/fault", dds::StreamKind::kProtocol);
+  auto d = start(config(kDomain, 2.0));
+  ASSERT_TRUE(eventually([&] { return command.matched() > 0 && depth.size() > 10; }, 30s))
+      << d->err();
+
+  lauv_msg_FaultCommand bad{};
+  set_vehicle(bad, "lauv_1");
+  bad.kind = lauv_msg_FAULT_BIAS;
+  std::strcpy(bad.device, "depth");
+  std::strcpy(bad.field, "salinity");  // the depth sensor has none
+  bad.has_value = true;
+  bad.value = 1.0;
+  bad.clear_id = -1;
+  bad.element = -1;
+  bad.fin = -1;
+  ASSERT_TRUE(command.write(bad));
+  lauv_msg_FaultCommand nan = bad;
+  std::strcpy(nan.field, "depth");
+  nan.value = std::nan("");
+  ASSERT_TRUE(command.write(nan));
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto t = telemetry.samples();
+        return !t.empty() && t.back().fault_commands_rejected == 2;
+      },
+      30s))
+      << d->err();
+
+  lauv_msg_FaultCommand dropout = bad;
+  dropout.kind = lauv_msg_FAULT_DROPOUT;
+  std::strcpy(dropout.field, "");
+  dropout.has_value = false;
+  dropout.value = 0;
+  dropout.duration = 1.0;
+  ASSERT_TRUE(command.write(dropout));
+  ASSERT_TRUE(eventually([&] { return faults.size() == 2; }, 30s)) << d->err();
+  const auto events = faults.samples();
+  EXPECT_TRUE(events[0].active);
+  EXPECT_FALSE(events[1].active);
+  EXPECT_EQ(events[0].kind, lauv_msg_FAULT_DROPOUT);
+  EXPECT_STREQ(events[0].target, "depth");
+  EXPECT_EQ(events[0].id, 0u) << "the first fault of a run without scenario faults";
+  const std::int64_t start = events[0].header.sim_time_ns, end = events[1].header.sim_time_ns;
+  EXPECT_EQ(end - start, 1'000 * kMs);
+  EXPECT_EQ(events[0].end_ns, end);
+  ASSERT_TRUE(eventually(
+      [&] { return !depth.samples().empty() && depth.samples().back().header.sim_time_ns > end; },
+      30s));
+  int during = 0, after = 0;
+  for (const auto& s : depth.samples()) {
+    during += s.header.sim_time_ns >= start && s.header.sim_time_ns < end;
+    after += s.header.sim_time_ns >= end;
+  }
+  EXPECT_EQ(during, 0) << "depth samples measured during the dropout";
+  EXPECT_GT(after, 0);
+  stop_and_expect_exit_0(*d);
+  EXPECT_NE(d->err().find("no field 'salinity'"), std::string::npos) << d->err();
+  EXPECT_NE(d->err().find("must be finite"), std::string::npos) << d->err();
+}
+
 // The operator's abort (from the shore through the bridge, here written
 // directly on the vehicle's domain): thrust 0, fins neutral, and commands
 // after it are ignored.

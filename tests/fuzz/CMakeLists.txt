@@ -48,7 +48,7 @@ lauv_add_fuzz_target(daemon_config LIBS lauv::daemon SEEDS ${_config}/lauvsimd.y
 lauv_add_fuzz_target(scenario LIBS lauv::daemon SEEDS ${_config}/scenarios)
 lauv_add_fuzz_target(mission LIBS lauv::autopilot SEEDS ${_config}/missions)
 lauv_add_fuzz_target(bridge_config LIBS lauv_bridge_config SEEDS ${_config}/bridge)
-lauv_add_fuzz_target(command_cdr LIBS lauv::drivers lauv::dds)
+lauv_add_fuzz_target(command_cdr LIBS lauv::daemon lauv::drivers lauv::dds)
 lauv_add_fuzz_target(mcap_reader LIBS lauv::recording)
 lauv_add_fuzz_target(lockstep LIBS lauv::daemon)
 

@@ -1,10 +1,12 @@
-// The actuator command check fed raw CDR as it arrives from the wire: the
-// bytes go through Cyclone's own deserialisation (the sertype's from_ser,
-// which validates and normalises the CDR as the receive path does, then
-// to_sample), and what Cyclone accepts goes to the drivers' check_command,
-// exactly as the command receiver takes it. The first byte picks the type
-// (even: ThrusterCommand, odd: FinCommand); the rest is the sample as sent,
-// with its 4-byte encapsulation header.
+// The actuator command check and the fault command's resolution fed raw CDR
+// as it arrives from the wire: the bytes go through Cyclone's own
+// deserialisation (the sertype's from_ser, which validates and normalises
+// the CDR as the receive path does, then to_sample), and what Cyclone
+// accepts goes to the drivers' check_command, or to fault_order_of for the
+// shipped configuration's vehicles, exactly as the command receiver takes
+// it. The first byte picks the type (mod 3: 0 ThrusterCommand, 1 FinCommand,
+// 2 FaultCommand); the rest is the sample as sent, with its 4-byte
+// encapsulation header.
 //
 // The sertype is the one a topic of this participant really uses: got from a
 // sample written and taken back once at start (Cyclone 0.10 offers no public
@@ -21,9 +23,12 @@
 #include <memory>
 
 #include "fuzz_check.hpp"
+#include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/fault_request.hpp"
 #include "lauv/dds/domain.hpp"
 #include "lauv/drivers/command_check.hpp"
 #include "lauv/msg/actuators.h"
+#include "lauv/msg/simulation.h"
 
 namespace {
 
@@ -67,6 +72,8 @@ struct Types {
   std::unique_ptr<dds::Participant> participant;
   const ddsi_sertype* thruster = nullptr;
   const ddsi_sertype* fins = nullptr;
+  const ddsi_sertype* faults = nullptr;
+  daemon::DaemonConfig config;  // the shipped one: its vehicles
 };
 
 Types& types() {
@@ -79,6 +86,9 @@ Types& types() {
         made.participant->handle(), &lauv_msg_ThrusterCommand_desc, "fuzz/thruster");
     made.fins = sertype_of<lauv_msg_FinCommand>(made.participant->handle(),
                                                 &lauv_msg_FinCommand_desc, "fuzz/fins");
+    made.faults = sertype_of<lauv_msg_FaultCommand>(made.participant->handle(),
+                                                    &lauv_msg_FaultCommand_desc, "fuzz/faults");
+    made.config = daemon::load_daemon_config(LAUV_SOURCE_DIR "/config/lauvsimd.yaml");
     return made;
   }();
   return t;
@@ -113,6 +123,22 @@ void check_accepted(const Msg& m, const drivers::CheckedCommand& c) {
   }
 }
 
+// What fault_order_of takes is a fault the vehicle can have, of a finite
+// duration of at least 0.
+void check_fault(const lauv_msg_FaultCommand& m, const daemon::DaemonConfig& config) {
+  daemon::FaultOrder order;
+  if (!daemon::fault_order_of(m, config.vehicles, order).empty())
+    return;
+  const int vehicles = static_cast<int>(config.vehicles.size());
+  FUZZ_CHECK(order.spec.vehicle >= 0 && order.spec.vehicle < vehicles);
+  if (order.clear)
+    return;
+  FUZZ_CHECK(order.duration_ns >= 0);
+  const auto& params = config.vehicles[static_cast<std::size_t>(order.spec.vehicle)].params;
+  FUZZ_CHECK(drivers::fault_problem(order.spec, params).empty());
+  FUZZ_CHECK(std::isfinite(order.spec.value) && std::isfinite(order.spec.rate));
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -127,14 +153,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   const Types& t = types();
   const drivers::CommandLimits limits{1.0, kFinLimit};
-  if (data[0] % 2 == 0) {
+  if (data[0] % 3 == 0) {
     lauv_msg_ThrusterCommand m{};
     if (from_wire(t.thruster, data + 1, size - 1, m))
       check_accepted(m, drivers::check_command(m, "lauv_1", 0, limits));
-  } else {
+  } else if (data[0] % 3 == 1) {
     lauv_msg_FinCommand m{};
     if (from_wire(t.fins, data + 1, size - 1, m))
       check_accepted(m, drivers::check_command(m, "lauv_1", 0, limits));
+  } else {
+    lauv_msg_FaultCommand m{};
+    if (from_wire(t.faults, data + 1, size - 1, m))
+      check_fault(m, t.config);
   }
   return 0;
 }

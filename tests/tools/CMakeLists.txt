@@ -17,3 +17,9 @@ add_test(NAME tools.cli_conventions
                  lauvsim-rt-loop=$<TARGET_FILE:lauvsim-rt-loop>
                  lauvsim-rt-dds=$<TARGET_FILE:lauvsim-rt-dds>)
 set_tests_properties(tools.cli_conventions PROPERTIES TIMEOUT 300)
+
+# lauvsim fault against a running lauvsimd, over loopback DDS.
+lauv_add_test(tools_lauvsim_fault_test SOURCES lauvsim_fault_test.cpp)
+target_compile_definitions(tools_lauvsim_fault_test PRIVATE
+  LAUVSIM_EXE="$<TARGET_FILE:lauvsim>" LAUVSIMD_EXE="$<TARGET_FILE:lauvsimd>")
+add_dependencies(tools_lauvsim_fault_test lauvsim lauvsimd)

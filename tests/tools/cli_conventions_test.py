@@ -40,6 +40,7 @@ def cases(source):
         "lauvsim": {
             UNKNOWN: ["--no-such-option"],
             NO_ARGS: [],
+            DOMAIN: ["fault", "lauv_1", "stuck", "--device", "depth", "--domain", "233"],
             MISSING_FILE: ["trim", "--vehicle", MISSING, "--thrust", "8.5", "--ds", "0"],
         },
         "lauvsim-autopilot": {

@@ -7,8 +7,9 @@ add_executable(lauvsim
   stability_command.cpp
   simulate_command.cpp
   record_info_command.cpp
+  fault_command.cpp
 )
 target_link_libraries(lauvsim PRIVATE
-  lauv::model lauv::recording lauv::cli nlohmann_json::nlohmann_json lauv::build_flags)
+  lauv::model lauv::recording lauv::topics lauv::cli nlohmann_json::nlohmann_json lauv::build_flags)
 install(TARGETS lauvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lauvsim-tools)
 

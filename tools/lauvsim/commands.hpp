@@ -34,4 +34,7 @@ void add_simulate_command(CLI::App& app);
 /// `lauvsim record-info`: channels and counts of an MCAP recording, closed or truncated.
 void add_record_info_command(CLI::App& app);
 
+/// `lauvsim fault`: a fault injected into a running lauvsimd, over DDS.
+void add_fault_command(CLI::App& app);
+
 }  // namespace lauv::tools

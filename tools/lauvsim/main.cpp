@@ -4,20 +4,26 @@
 
 #include "commands.hpp"
 #include "lauv/cli/command_line.hpp"
+#include "lauv/cli/exit_code.hpp"
+#include "lauv/dds/dds_error.hpp"
 #include "lauv/model/vehicle_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace lauv::tools;
-  CLI::App app{"lauvsim: analysis tools for the LAUV vehicle model (shared/spec/lauv-model.md)",
-               "lauvsim"};
+  CLI::App app{
+      "lauvsim: analysis tools for the LAUV vehicle model (shared/spec/lauv-model.md), "
+      "and fault injection into a running lauvsimd",
+      "lauvsim"};
   lauv::cli::use_conventions(app,
-                             "0 ok, 1 the analysis cannot answer, 64 usage, 66 no such input "
-                             "file, 78 invalid vehicle file");
+                             "0 ok, 1 the analysis cannot answer (fault: not confirmed), 64 "
+                             "usage, 66 no such input file, 69 DDS unavailable, 78 invalid "
+                             "vehicle file");
   app.require_subcommand(1, 1);
   add_trim_command(app);
   add_stability_command(app);
   add_simulate_command(app);
   add_record_info_command(app);
+  add_fault_command(app);
   // The subcommands run from parse(): their errors leave it as exceptions.
   try {
     if (const std::optional<int> code = lauv::cli::parse(app, argc, argv))
@@ -28,6 +34,9 @@ int main(int argc, char** argv) {
   } catch (const CommandFailed& e) {
     std::cerr << "lauvsim: " << e.what() << "\n";
     return kExitFailed;
+  } catch (const lauv::dds::DdsError& e) {
+    std::cerr << "lauvsim: DDS unavailable: " << e.what() << "\n";
+    return lauv::cli::kExitUnavailable;
   } catch (const std::exception& e) {
     std::cerr << "lauvsim: error: " << e.what() << "\n";
     return kExitFailed;

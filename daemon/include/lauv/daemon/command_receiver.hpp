@@ -7,6 +7,9 @@
 // every few seconds. A controller late beyond the lock-step timeout stops the
 // run with a report of who is late. With dds.ros2, the ROS 2 command topics
 // (ros2/ros2_commands.hpp) go through the same check, counters and log.
+// Faults commanded on lauvsim/fault are resolved as a scenario's are
+// (fault_request.hpp) and handed to the loop through their own queue; one
+// refused is counted and logged.
 #pragma once
 
 #include <atomic>
@@ -17,6 +20,7 @@
 
 #include "lauv/daemon/command_counters.hpp"
 #include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/fault_request.hpp"
 #include "lauv/daemon/lockstep_coordinator.hpp"
 #include "lauv/daemon/lockstep_gate.hpp"
 #include "lauv/dds/endpoint.hpp"
@@ -31,13 +35,16 @@ class CommandReceiver {
   /// mode only; `counters` has one entry per vehicle.
   CommandReceiver(const dds::Participant& participant, const DaemonConfig& config,
                   platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
-                  CommandCounters* counters, LockstepGate* gate);
+                  platform::SpscQueue<FaultOrder>& fault_orders, CommandCounters* counters,
+                  LockstepGate* gate);
   ~CommandReceiver();
 
   /// Thread body, until stop() (or a lock-step timeout).
   void run();
   /// Any thread.
   void stop();
+  /// lauvsim/fault commands refused so far (any thread).
+  std::uint64_t fault_commands_rejected() const noexcept { return faults_rejected_.load(); }
   /// True if a controller missed the lock-step timeout (the run stopped).
   bool lockstep_failed() const noexcept { return lockstep_failed_.load(); }
   /// Set when the run must stop: a lock-step failure, or every lock-step
@@ -56,6 +63,8 @@ class CommandReceiver {
                bool native, platform::MonotonicTime now);
   void on_abort(const lauv_msg_Abort& a, std::size_t vehicle, const std::string& topic);
   void take_acks(platform::MonotonicTime now);
+  void take_faults();
+  void on_fault(const lauv_msg_FaultCommand& c);
   void supervise_lockstep(platform::MonotonicTime now);
   void queue(const drivers::ActuatorCommandEvent& e, std::size_t vehicle);
 
@@ -65,6 +74,9 @@ class CommandReceiver {
   LockstepGate* gate_;
   std::vector<std::unique_ptr<VehicleReaders>> readers_;
   dds::Reader<lauv_msg_LockstepAck> acks_;
+  platform::SpscQueue<FaultOrder>& fault_orders_;
+  dds::Reader<lauv_msg_FaultCommand> faults_;
+  std::atomic<std::uint64_t> faults_rejected_{0};
   dds::WaitSet waitset_;
   std::unique_ptr<LockstepCoordinator> lockstep_;
   std::unique_ptr<RejectionLog> rejections_;

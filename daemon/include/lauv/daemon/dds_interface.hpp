@@ -24,7 +24,8 @@ class DdsInterface {
   /// Joins the domain and creates every reader and writer; throws
   /// dds::DdsError or std::runtime_error (e.g. an unreadable profile).
   DdsInterface(const DaemonConfig& config, platform::SpscQueue<drivers::OutgoingSample>& outgoing,
-               platform::SpscQueue<drivers::ActuatorCommandEvent>& commands, LockstepGate* gate);
+               platform::SpscQueue<drivers::ActuatorCommandEvent>& commands,
+               platform::SpscQueue<FaultOrder>& fault_orders, LockstepGate* gate);
   ~DdsInterface();
 
   /// Starts the publisher and receiver threads; the publisher drains until

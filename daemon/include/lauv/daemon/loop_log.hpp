@@ -19,6 +19,7 @@ enum class LoopLogKind : std::uint8_t {
   kFailsafe,        // a = tick, b = vehicle: its actuator commands stopped, failsafe engaged
   kSamplesDropped,  // a = tick, b = driver samples dropped so far (publisher queue full)
   kFault,           // a = tick, b = vehicle, c = fault id × 64 + kind × 2 + (1: started)
+  kFaultRefused,    // a = tick, b = vehicle, c = the id to end, or −1 (no room for a new one)
 };
 
 struct LoopLogEvent {

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/fault_request.hpp"
 #include "lauv/daemon/lockstep_gate.hpp"
 #include "lauv/daemon/loop_log.hpp"
 #include "lauv/daemon/simulation.hpp"
@@ -67,7 +68,8 @@ struct LoopChannels {
   platform::SpscQueue<ActuatorCommandEvent>* commands = nullptr;  // null: none from outside
   LoopLog* log = nullptr;                                         // required
   LockstepGate* gate = nullptr;                                   // lockstep mode
-  drivers::SampleSink* outgoing = nullptr;  // driver samples for DDS; null: discarded
+  drivers::SampleSink* outgoing = nullptr;            // driver samples for DDS; null: discarded
+  platform::SpscQueue<FaultOrder>* faults = nullptr;  // commanded faults; null: none
 };
 
 class LoopRunner {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lauv/daemon/daemon_config.hpp"
+#include "lauv/daemon/fault_request.hpp"
 #include "lauv/daemon/scenario.hpp"
 #include "lauv/daemon/state_hash.hpp"
 #include "lauv/drivers/actuator_command_event.hpp"
@@ -55,6 +56,12 @@ class Simulation {
   /// (null: sampled and discarded, which keeps the random streams the same).
   void step(std::span<const ActuatorCommandEvent> external = {},
             drivers::SampleSink* sink = nullptr);
+
+  /// A fault commanded at run time: it acts from the next tick boundary
+  /// (sim_time_ns() + period, which is when its FaultState is published), or
+  /// ends the fault it names there. False if refused: the vehicle has no
+  /// room for another commanded fault, or there is no such fault to end.
+  bool order_fault(const FaultOrder& order) noexcept;
 
   /// Queues the clock mark of the current tick (the loop does so once before
   /// the first step, so that tick 0 is announced).
@@ -112,6 +119,7 @@ class Simulation {
   std::vector<drivers::VehicleFaults> faults_;
   bool faults_started_ = false;  // advance_faults() ran for t = 0
   int faults_active_ = 0;
+  std::uint32_t next_fault_id_ = 0;       // a commanded fault's: after the scenario's
   std::vector<FaultEvent> fault_events_;  // capacity reserved: no allocation in step()
   std::vector<int> failsafes_;            // capacity: every vehicle, reserved at construction
   std::int64_t samples_refused_ = 0;

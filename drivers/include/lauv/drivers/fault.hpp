@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -63,6 +64,22 @@ struct FaultSpec {
   }
 // clang-format on
 const char* fault_kind_name(FaultKind kind) noexcept;
+
+/// A fault's parameter as scenario files and fault commands name it: the kind
+/// that takes it, as its value or (spike_rate) its rate, and whether the kind
+/// has a default for it.
+struct FaultParameter {
+  const char* key;  // "bias", "angle_deg", ...
+  FaultKind kind;
+  bool is_rate = false;
+  bool optional = false;
+  double scale = 1.0;    // SI = written × scale (degrees to radians)
+  const char* doc = "";  // what it is, with its unit as written
+};
+std::span<const FaultParameter> fault_parameters() noexcept;
+
+/// bias, drift, noise and spikes act on one field of a device's message.
+bool acts_on_a_field(FaultKind kind) noexcept;
 
 /// A fault on a device's samples (else on the actuators or the hull).
 bool is_sensor_fault(FaultKind kind) noexcept;

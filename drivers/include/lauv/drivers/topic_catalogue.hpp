@@ -38,7 +38,8 @@ inline constexpr const char* kGroundTruth = streams::GroundTruth::name;
 inline constexpr const char* kClock = streams::Clock::name;
 inline constexpr const char* kLockstepAck = "lauvsim/lockstep/ack";
 inline constexpr const char* kTelemetry = "lauvsim/telemetry";
-inline constexpr const char* kAbort = "abort";  // the operator's abort, from the shore
+inline constexpr const char* kAbort = "abort";          // the operator's abort, from the shore
+inline constexpr const char* kFault = "lauvsim/fault";  // fault injection at run time
 }  // namespace topic
 
 }  // namespace lauv::drivers

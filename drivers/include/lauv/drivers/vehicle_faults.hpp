@@ -36,10 +36,20 @@ struct FaultChange {
 
 class VehicleFaults {
  public:
+  /// Room for this many faults commanded at run time (add()), per vehicle.
+  static constexpr std::size_t kCommandedCapacity = 64;
+
   /// `faults` are this vehicle's, each checked with fault_problem(); the
   /// name fills the FaultStates' headers and must outlive this.
   VehicleFaults(std::vector<FaultSpec> faults, int vehicle, const char* vehicle_name,
                 std::uint64_t master_seed);
+
+  /// A fault commanded at run time (checked with fault_problem()), from its
+  /// start_ns on. False if kCommandedCapacity are taken: it is refused.
+  bool add(const FaultSpec& f) noexcept;
+  /// Ends fault `id` at `t_ns` (a tick boundary after the last advance()):
+  /// false if there is no such fault or it has ended already.
+  bool end(std::uint32_t id, std::int64_t t_ns) noexcept;
 
   bool empty() const noexcept { return faults_.empty(); }
 
@@ -76,9 +86,10 @@ class VehicleFaults {
               SampleSink& sink, int& refused) noexcept;
   void apply_to_field(Fault& f, OutgoingSample& s) noexcept;
 
-  std::vector<Fault> faults_;
+  std::vector<Fault> faults_;  // capacity reserved for the commanded ones: no allocation
   int vehicle_;
   const char* name_;
+  std::uint64_t master_seed_;
   std::int64_t now_ns_ = 0;
   model::ActuatorHealth health_;
   double buoyancy_loss_ = 0.0;
