@@ -84,7 +84,11 @@ void VehicleFaults::change(Fault& f, bool active, std::int64_t t_ns, const model
   active_ += active ? 1 : -1;
   changes_.push_back({f.spec.id, f.spec.kind, active});  // within its capacity
   if (active) {
-    f.onset = f.spec.fin >= 0 ? a.fin_angle[static_cast<std::size_t>(f.spec.fin)] : a.rpm;
+    // What a fin or the thruster stuck "where it is" holds; nothing for the rest.
+    if (f.spec.kind == lauv_msg_FAULT_FIN_STUCK)
+      f.onset = a.fin_angle[static_cast<std::size_t>(f.spec.fin)];
+    else if (f.spec.kind == lauv_msg_FAULT_THRUSTER_STUCK)
+      f.onset = a.rpm;
     f.last_sample_ns = -1;
   }
   OutgoingSample s;

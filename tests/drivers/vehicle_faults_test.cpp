@@ -66,9 +66,12 @@ std::vector<OutgoingSample> run_depth(const std::vector<FaultSpec>& faults,
   VehicleFaults vf(faults, 0, "lauv_1", 42);
   VectorSink discard;
   std::vector<OutgoingSample> out;
+  model::ActuatorState cruising;  // what a sensor fault must not report as its value
+  cruising.rpm = 1500;
+  cruising.fin_angle = {0.1, 0.1, 0.1, 0.1};
   for (int k = 0; k <= 20; ++k) {
     const std::int64_t t = k * 100 * kMs;
-    vf.advance(t, {}, events ? *events : discard);
+    vf.advance(t, cruising, events ? *events : discard);
     OutgoingSample s = depth_sample(t, k);
     if (vf.apply(s))
       out.push_back(s);
@@ -254,6 +257,7 @@ TEST(FaultEvents, EachFaultIsAnnouncedAtItsStartAndItsEnd) {
   EXPECT_EQ(start.kind, lauv_msg_FAULT_STUCK);
   EXPECT_STREQ(start.target, "depth");
   EXPECT_EQ(start.end_ns, 1000 * kMs);
+  EXPECT_EQ(start.value, 0.0) << "stuck has no parameter";
   EXPECT_FALSE(end.active);
   EXPECT_EQ(end.header.sim_time_ns, 1000 * kMs);
 }
