@@ -2,14 +2,14 @@
 #   make run    build (release) and run the main job
 #   make test   install what is missing, build from scratch, run every test,
 #               then the same tests under ASan+UBSan, the concurrency tests under
-#               TSan, and a short run of every fuzz target
+#               TSan, a short run of every fuzz target and a short fault soak
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
 
 CMAKE ?= cmake
 CTEST ?= ctest
 
-.PHONY: deps build run test test-release test-system test-asan test-tsan test-fuzz fuzz test-arm64 package package-amd64 package-arm64 bench format format-check clean
+.PHONY: deps build run test test-release test-system test-asan test-tsan test-fuzz fuzz test-soak soak fault-soak test-arm64 package package-amd64 package-arm64 bench format format-check clean
 
 deps:
 	@scripts/install-deps
@@ -63,7 +63,25 @@ test-fuzz: build-fuzz
 fuzz: build-fuzz
 	scripts/run-fuzzers --runs $(FUZZ_RUNS)
 
-test: test-release test-system test-asan test-tsan test-fuzz
+# The soak (rt_tests/soak/soak, docs/reliability.md): lauvsimd in real time
+# with the autopilot flying missions in a loop, the bridge and a console,
+# under stress-ng on every core, then SIGTERM; it checks what must hold
+# (nothing lost on reliable topics, the recording closed, descriptors flat,
+# every failsafe and watchdog gap where the faults put them) and prints the
+# latency and memory figures. make test runs a 60 s fault soak; soak and
+# fault-soak run SOAK_SECONDS (600 by default) each.
+SOAK_SECONDS ?= 600
+
+test-soak: build-release
+	rt_tests/soak/soak --duration 60 --faults --out build/test-soak
+
+soak: build-release
+	rt_tests/soak/soak --duration $(SOAK_SECONDS)
+
+fault-soak: build-release
+	rt_tests/soak/soak --duration $(SOAK_SECONDS) --faults
+
+test: test-release test-system test-asan test-tsan test-fuzz test-soak
 
 # The aarch64 cross build (Debian's cross toolchain and arm64 libraries) with
 # its unit tests run under qemu-user; installs what is missing first
