@@ -105,12 +105,17 @@ std::string fault_order_of(const lauv_msg_FaultCommand& c,
   }
   if (!(c.duration >= 0 && c.duration <= 1e7))
     return "duration must be in [0, 1e7] s (0: to the end of the run)";
-  const std::string kind = drivers::fault_kind_name(c.kind);
-  if (kind == "?")
-    return "kind " + std::to_string(static_cast<long long>(c.kind)) + " is not a FaultKind";
+  // The kind as it came from the wire: a value outside the enumeration may
+  // not even be loaded as the enum type, so its bytes are read as what it is.
+  static_assert(sizeof c.kind == sizeof(std::int32_t));
+  std::int32_t raw_kind = 0;
+  std::memcpy(&raw_kind, &c.kind, sizeof raw_kind);
+  if (raw_kind < lauv_msg_FAULT_STUCK || raw_kind > lauv_msg_FAULT_LEAK)
+    return "kind " + std::to_string(raw_kind) + " is not a FaultKind";
   FaultRequest r;
   r.vehicle = vehicle;
-  r.kind = c.kind;
+  r.kind = static_cast<drivers::FaultKind>(raw_kind);
+  const std::string kind = drivers::fault_kind_name(r.kind);
   r.device = text_of(c.device);
   r.field = text_of(c.field);
   r.element = c.element;

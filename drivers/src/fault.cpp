@@ -49,16 +49,17 @@ bool is_sensor_fault(FaultKind kind) noexcept {
   return kind <= lauv_msg_FAULT_NO_FIX;
 }
 
-std::string fault_target_name(const FaultSpec& f) {
+const char* fault_target_name(const FaultSpec& f) noexcept {
   if (is_sensor_fault(f.kind)) {
     const char* device = fault_targets(f.stream).device;
     return device ? device : "";
   }
+  static constexpr const char* kFins[model::kFinCount] = {"fin0", "fin1", "fin2", "fin3"};
   switch (f.kind) {
     case lauv_msg_FAULT_FIN_STUCK:
     case lauv_msg_FAULT_FIN_RANGE:
     case lauv_msg_FAULT_FIN_SLOW:
-      return "fin" + std::to_string(f.fin);
+      return f.fin >= 0 && f.fin < model::kFinCount ? kFins[f.fin] : "fin?";
     case lauv_msg_FAULT_LEAK:
       return "hull";
     default:

@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <string>
 
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/drivers/fault_targets.hpp"
@@ -13,9 +12,9 @@ namespace lauv::drivers {
 namespace {
 
 template <std::size_t N>
-void copy_text(char (&to)[N], const std::string& from) noexcept {
-  const std::size_t n = std::min(from.size(), N - 1);
-  std::memcpy(to, from.data(), n);
+void copy_text(char (&to)[N], const char* from) noexcept {
+  const std::size_t n = std::min(std::strlen(from), N - 1);
+  std::memcpy(to, from, n);
   to[n] = '\0';
 }
 

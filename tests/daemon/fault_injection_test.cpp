@@ -365,8 +365,12 @@ TEST_F(CommandedFault, WhatTheReceiverRefusesSaysWhy) {
   c = command(lauv_msg_FAULT_DROPOUT, "depth");
   c.duration = std::nan("");
   EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("duration"), std::string::npos);
-  c = command(static_cast<drivers::FaultKind>(99), "depth");
-  EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("not a FaultKind"), std::string::npos);
+  c = command(lauv_msg_FAULT_DROPOUT, "depth");
+  const std::int32_t not_a_kind = 99;  // as a peer may send it: written as bytes, not as the enum
+  static_assert(sizeof c.kind == sizeof not_a_kind);
+  std::memcpy(&c.kind, &not_a_kind, sizeof not_a_kind);
+  EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("kind 99 is not a FaultKind"),
+            std::string::npos);
   c = command(lauv_msg_FAULT_BIAS, "depth");
   EXPECT_NE(fault_order_of(c, config_.vehicles, order).find("needs its parameter"),
             std::string::npos);

@@ -85,8 +85,9 @@ bool acts_on_a_field(FaultKind kind) noexcept;
 bool is_sensor_fault(FaultKind kind) noexcept;
 
 /// What a fault acts on, as FaultState.target names it: the device, "thruster",
-/// "fin<i>" or "hull".
-std::string fault_target_name(const FaultSpec& f);
+/// "fin<i>" or "hull" (static storage: the loop thread names faults without
+/// allocating).
+const char* fault_target_name(const FaultSpec& f) noexcept;
 
 /// "" if `f` is a fault the vehicle with `params` can have, else why not
 /// (a field its device lacks, no validity flag to clear, no fix to lose, a fin
