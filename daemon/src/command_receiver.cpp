@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <string_view>
 
 #include "lauv/drivers/command_check.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
+#include "lauv/idl/bounded_string.hpp"
 #include "lauv/ros2/ros2_commands.hpp"
 
 namespace lauv::daemon {
@@ -185,7 +185,7 @@ void CommandReceiver::on_fins(const lauv_msg_FinCommand& f, std::size_t v, const
 
 void CommandReceiver::on_abort(const lauv_msg_Abort& a, std::size_t v, const std::string& topic) {
   VehicleReaders& r = *readers_[v];
-  const std::string to(a.header.vehicle, strnlen(a.header.vehicle, sizeof a.header.vehicle));
+  const std::string to(idl::bounded_text(a.header.vehicle));
   if (to != r.name) {
     spdlog::warn("{}: abort addressed to '{}' ignored", topic, to);
     return;
@@ -199,7 +199,7 @@ void CommandReceiver::on_abort(const lauv_msg_Abort& a, std::size_t v, const std
   e.abort = true;
   spdlog::critical(
       "{}: ABORT received ({}) on {}: thrust 0, fins neutral, commands ignored until restart",
-      r.name, std::string(a.reason, strnlen(a.reason, sizeof a.reason)), topic);
+      r.name, idl::bounded_text(a.reason), topic);
   queue(e, v);
 }
 
@@ -265,7 +265,7 @@ void CommandReceiver::take_acks(platform::MonotonicTime now) {
       if (!lockstep_)
         continue;  // not a lock-step run: acknowledgements mean nothing here
       const AckResult r = lockstep_->on_ack(a[i], now);
-      const std::string who(a[i].controller, strnlen(a[i].controller, sizeof a[i].controller));
+      const std::string who(idl::bounded_text(a[i].controller));
       if (r == AckResult::kRegistered)
         spdlog::info("lock-step: controller {} registered (vehicle {})", who, a[i].header.vehicle);
       if (r == AckResult::kLeft)

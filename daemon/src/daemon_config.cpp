@@ -15,6 +15,15 @@ model::VehicleState InitialState::state() const {
   return model::state_from_eta(eta, velocity);
 }
 
+const VehicleConfig* find_vehicle(const std::vector<VehicleConfig>& vehicles,
+                                  std::string_view name) noexcept {
+  for (const VehicleConfig& v : vehicles) {
+    if (v.name == name)
+      return &v;
+  }
+  return nullptr;
+}
+
 model::WorldConfig world_config(const DaemonConfig& c) {
   model::WorldConfig w;
   w.step = static_cast<double>(c.loop.period.count()) * 1e-9;

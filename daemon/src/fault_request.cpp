@@ -1,10 +1,10 @@
 #include "lauv/daemon/fault_request.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "lauv/drivers/fault_targets.hpp"
+#include "lauv/idl/bounded_string.hpp"
 
 namespace lauv::daemon {
 namespace {
@@ -31,13 +31,12 @@ std::string device_names() {
 FaultRequestProblem resolve_fault(const FaultRequest& r, const std::vector<VehicleConfig>& vehicles,
                                   drivers::FaultSpec& out) {
   const std::string kind = drivers::fault_kind_name(r.kind);
-  const auto it = std::find_if(vehicles.begin(), vehicles.end(),
-                               [&](const VehicleConfig& v) { return v.name == r.vehicle; });
-  if (it == vehicles.end())
+  const VehicleConfig* it = find_vehicle(vehicles, r.vehicle);
+  if (it == nullptr)
     return {"vehicle", "no vehicle named '" + r.vehicle + "' in the configuration"};
   drivers::FaultSpec spec;
   spec.id = out.id;
-  spec.vehicle = static_cast<int>(it - vehicles.begin());
+  spec.vehicle = static_cast<int>(it - vehicles.data());
   spec.kind = r.kind;
   spec.start_ns = r.start_ns;
   spec.end_ns = r.end_ns;
@@ -79,24 +78,14 @@ FaultRequestProblem resolve_fault(const FaultRequest& r, const std::vector<Vehic
   return {};
 }
 
-namespace {
-
-template <std::size_t N>
-std::string text_of(const char (&s)[N]) {
-  return std::string(s, strnlen(s, N));
-}
-
-}  // namespace
-
 std::string fault_order_of(const lauv_msg_FaultCommand& c,
                            const std::vector<VehicleConfig>& vehicles, FaultOrder& out) {
-  const std::string vehicle = text_of(c.header.vehicle);
+  const std::string vehicle(idl::bounded_text(c.header.vehicle));
   FaultOrder order;
-  const auto v = std::find_if(vehicles.begin(), vehicles.end(),
-                              [&](const VehicleConfig& x) { return x.name == vehicle; });
-  if (v == vehicles.end())
+  const VehicleConfig* v = find_vehicle(vehicles, vehicle);
+  if (v == nullptr)
     return "no vehicle named '" + vehicle + "' in the configuration";
-  order.spec.vehicle = static_cast<int>(v - vehicles.begin());
+  order.spec.vehicle = static_cast<int>(v - vehicles.data());
   if (c.clear_id >= 0) {
     order.clear = true;
     order.clear_id = static_cast<std::uint32_t>(c.clear_id);
@@ -116,8 +105,8 @@ std::string fault_order_of(const lauv_msg_FaultCommand& c,
   r.vehicle = vehicle;
   r.kind = static_cast<drivers::FaultKind>(raw_kind);
   const std::string kind = drivers::fault_kind_name(r.kind);
-  r.device = text_of(c.device);
-  r.field = text_of(c.field);
+  r.device = idl::bounded_text(c.device);
+  r.field = idl::bounded_text(c.field);
   r.element = c.element;
   r.fin = c.fin;
   r.has_value = c.has_value;

@@ -1,17 +1,10 @@
 #include "lauv/daemon/lockstep_coordinator.hpp"
 
 #include <algorithm>
-#include <cstring>
+
+#include "lauv/idl/bounded_string.hpp"
 
 namespace lauv::daemon {
-namespace {
-
-std::string_view bounded(const char* s, std::size_t n) {
-  return {s, strnlen(s, n)};
-}
-
-}  // namespace
-
 LockstepCoordinator::LockstepCoordinator(std::vector<std::string> controllers,
                                          platform::Duration tick_timeout,
                                          platform::Duration start_timeout,
@@ -31,7 +24,7 @@ platform::Duration LockstepCoordinator::timeout() const noexcept {
 
 AckResult LockstepCoordinator::on_ack(const lauv_msg_LockstepAck& ack,
                                       platform::MonotonicTime now) {
-  const std::string_view name = bounded(ack.controller, sizeof ack.controller);
+  const std::string_view name = idl::bounded_text(ack.controller);
   auto c = std::find_if(controllers_.begin(), controllers_.end(),
                         [&](const Controller& x) { return x.name == name; });
   if (c == controllers_.end())
@@ -46,7 +39,7 @@ AckResult LockstepCoordinator::on_ack(const lauv_msg_LockstepAck& ack,
     if (c->registered)
       return AckResult::kDuplicate;
     c->registered = true;
-    c->vehicle = std::string(bounded(ack.header.vehicle, sizeof ack.header.vehicle));
+    c->vehicle = std::string(idl::bounded_text(ack.header.vehicle));
     last_registration_ = now;
     return AckResult::kRegistered;
   }
@@ -55,7 +48,7 @@ AckResult LockstepCoordinator::on_ack(const lauv_msg_LockstepAck& ack,
   if (ack.tick < awaited_ || c->acked == ack.tick)
     return AckResult::kDuplicate;
   c->acked = ack.tick;
-  c->vehicle = std::string(bounded(ack.header.vehicle, sizeof ack.header.vehicle));
+  c->vehicle = std::string(idl::bounded_text(ack.header.vehicle));
   c->thruster_seq = ack.thruster_seq;
   c->fin_seq = ack.fin_seq;
   return AckResult::kAccepted;

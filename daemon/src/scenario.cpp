@@ -32,13 +32,12 @@ std::vector<ActuatorCommandEvent> events_of(const ScenarioFile& file,
       throw model::ConfigFileError(origin.file, origin.line(entry + "." + key), entry + "." + key,
                                    problem);
     };
-    const auto it = std::find_if(vehicles.begin(), vehicles.end(),
-                                 [&](const VehicleConfig& v) { return v.name == c.vehicle; });
-    if (it == vehicles.end())
+    const VehicleConfig* it = find_vehicle(vehicles, c.vehicle);
+    if (it == nullptr)
       fail("vehicle", "no vehicle named '" + c.vehicle + "' in the configuration");
     ActuatorCommandEvent e;
     e.sim_time_ns = std::llround(c.t * 1e9);
-    e.vehicle = static_cast<int>(it - vehicles.begin());
+    e.vehicle = static_cast<int>(it - vehicles.data());
     if (c.thruster) {
       e.has_thruster = true;
       e.thruster = *c.thruster;

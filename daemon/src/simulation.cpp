@@ -125,11 +125,9 @@ void Simulation::apply_external(const ActuatorCommandEvent& e, std::int64_t now_
 
 void Simulation::step(std::span<const ActuatorCommandEvent> external, drivers::SampleSink* sink) {
   NullSink discard;
-  const bool first = !faults_started_;
-  if (first)  // the faults due at t = 0 act in the first step
+  fault_events_.clear();   // keeps its capacity: no allocation
+  if (world_.tick() == 0)  // the faults due at t = 0 act in the first step
     advance_faults(sink ? *sink : discard);
-  else
-    fault_events_.clear();
   const std::int64_t now = sim_time_ns();
   for (const ActuatorCommandEvent& e : scenario_.due(now))
     apply(e);
@@ -176,9 +174,6 @@ bool Simulation::order_fault(const FaultOrder& order) noexcept {
 }
 
 void Simulation::advance_faults(drivers::SampleSink& sink) {
-  if (!faults_started_)
-    fault_events_.clear();  // the first step reports t = 0's with its own
-  faults_started_ = true;
   faults_active_ = 0;
   for (int v = 0; v < world_.vehicle_count(); ++v) {
     drivers::VehicleFaults& f = faults_[static_cast<std::size_t>(v)];

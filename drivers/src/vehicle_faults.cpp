@@ -7,16 +7,10 @@
 
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/drivers/fault_targets.hpp"
+#include "lauv/idl/bounded_string.hpp"
 
 namespace lauv::drivers {
 namespace {
-
-template <std::size_t N>
-void copy_text(char (&to)[N], const char* from) noexcept {
-  const std::size_t n = std::min(std::strlen(from), N - 1);
-  std::memcpy(to, from, n);
-  to[n] = '\0';
-}
 
 double read_double(const unsigned char* p) noexcept {
   double v;
@@ -98,10 +92,10 @@ void VehicleFaults::change(Fault& f, bool active, std::int64_t t_ns, const model
   fill_header(m.header, name_, t_ns);
   m.id = f.spec.id;
   m.kind = f.spec.kind;
-  copy_text(m.target, fault_target_name(f.spec));
+  idl::set_bounded_text(m.target, fault_target_name(f.spec));
   const FaultTargets& targets = fault_targets(f.spec.stream);
   if (is_sensor_fault(f.spec.kind) && f.spec.field >= 0)
-    copy_text(m.field, targets.fields[static_cast<std::size_t>(f.spec.field)].name);
+    idl::set_bounded_text(m.field, targets.fields[static_cast<std::size_t>(f.spec.field)].name);
   m.element = f.spec.element;
   m.active = active;
   m.start_ns = f.spec.start_ns;

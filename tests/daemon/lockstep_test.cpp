@@ -116,6 +116,27 @@ class Loop {
   std::thread thread_;
 };
 
+// Runs a lock-step loop to `ticks`, one permit at a time, as a controller would.
+void run_permit_by_permit(Loop& loop, std::int64_t ticks) {
+  loop.start();
+  for (std::int64_t i = 1; i <= ticks; ++i) {
+    loop.gate().grant(1);
+    ASSERT_TRUE(eventually([&] { return loop.ticks() == i; }));
+  }
+  ASSERT_TRUE(loop.join()) << "the loop did not end at max_ticks";
+}
+
+// The state hash of the same configuration and scenario, stepped directly.
+std::uint64_t hash_of_direct_steps(const char* scenario_text, std::int64_t ticks) {
+  const DaemonConfig c = parse_daemon_config(with_random_current(default_config_text()),
+                                             "config.yaml", LAUV_SOURCE_DIR "/config");
+  const Scenario s = Scenario::parse(scenario_text, "scenario.yaml", c.vehicles);
+  Simulation direct(c, s);
+  while (direct.tick() < ticks)
+    direct.step();
+  return direct.state_hash().value();
+}
+
 TEST(LockstepLoop, GrantingNPermitsRunsExactlyNTicksThenWaits) {
   Loop loop("lockstep", 0);
   loop.start();
@@ -153,24 +174,12 @@ TEST(LockstepLoop, RunOfKTicksHashesLikeAFastRunAndDirectSteps) {
   ASSERT_EQ(fast.sim().tick(), kTicks);
 
   Loop lockstep("lockstep", kTicks);
-  lockstep.start();
-  for (std::int64_t i = 1; i <= kTicks; ++i) {  // one permit at a time, as a controller would
-    lockstep.gate().grant(1);
-    ASSERT_TRUE(eventually([&] { return lockstep.ticks() == i; }));
-  }
-  ASSERT_TRUE(lockstep.join()) << "the loop did not end at max_ticks";
+  ASSERT_NO_FATAL_FAILURE(run_permit_by_permit(lockstep, kTicks));
   ASSERT_EQ(lockstep.sim().tick(), kTicks);
 
   // A third way: the same Simulation stepped directly.
-  const DaemonConfig c = parse_daemon_config(with_random_current(default_config_text()),
-                                             "config.yaml", LAUV_SOURCE_DIR "/config");
-  const Scenario s = Scenario::parse(kShortScenario, "scenario.yaml", c.vehicles);
-  Simulation direct(c, s);
-  while (direct.tick() < kTicks)
-    direct.step();
-
   EXPECT_EQ(lockstep.sim().state_hash().value(), fast.sim().state_hash().value());
-  EXPECT_EQ(fast.sim().state_hash().value(), direct.state_hash().value());
+  EXPECT_EQ(fast.sim().state_hash().value(), hash_of_direct_steps(kShortScenario, kTicks));
   EXPECT_EQ(lockstep.sim().commands_applied(), 4);
 }
 
@@ -179,28 +188,14 @@ TEST(LockstepLoop, EveryKindOfFaultHashesAlikeInLockstepFastAndDirectSteps) {
   Loop fast("fast", kTicks, kEveryFaultScenario);
   fast.run_here();
   Loop lockstep("lockstep", kTicks, kEveryFaultScenario);
-  lockstep.start();
-  for (std::int64_t i = 1; i <= kTicks; ++i) {
-    lockstep.gate().grant(1);
-    ASSERT_TRUE(eventually([&] { return lockstep.ticks() == i; }));
-  }
-  ASSERT_TRUE(lockstep.join());
-  const DaemonConfig c = parse_daemon_config(with_random_current(default_config_text()),
-                                             "config.yaml", LAUV_SOURCE_DIR "/config");
-  const Scenario s = Scenario::parse(kEveryFaultScenario, "scenario.yaml", c.vehicles);
-  Simulation direct(c, s);
-  while (direct.tick() < kTicks)
-    direct.step();
-  const Scenario plain = Scenario::parse(kShortScenario, "scenario.yaml", c.vehicles);
-  Simulation unfaulted(c, plain);
-  while (unfaulted.tick() < kTicks)
-    unfaulted.step();
+  ASSERT_NO_FATAL_FAILURE(run_permit_by_permit(lockstep, kTicks));
 
+  const std::uint64_t direct = hash_of_direct_steps(kEveryFaultScenario, kTicks);
   EXPECT_EQ(lockstep.sim().state_hash().value(), fast.sim().state_hash().value());
-  EXPECT_EQ(fast.sim().state_hash().value(), direct.state_hash().value());
-  EXPECT_NE(direct.state_hash().value(), unfaulted.state_hash().value())
+  EXPECT_EQ(fast.sim().state_hash().value(), direct);
+  EXPECT_NE(direct, hash_of_direct_steps(kShortScenario, kTicks))
       << "the actuator faults change the run";
-  EXPECT_EQ(direct.faults_active(), 2) << "drift and thruster_lost run to the end";
+  EXPECT_EQ(fast.sim().faults_active(), 2) << "drift and thruster_lost run to the end";
 }
 
 }  // namespace

@@ -10,19 +10,14 @@
 
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/drivers/fault_targets.hpp"
+#include "sensor_test_support.hpp"
 
 namespace lauv::drivers {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-struct VectorSink : SampleSink {
-  std::vector<OutgoingSample> samples;
-  bool push(const OutgoingSample& s) noexcept override {
-    samples.push_back(s);
-    return true;
-  }
-};
+using testing::VectorSink;
 
 FaultSpec sensor_fault(FaultKind kind, StreamId stream, std::int64_t start_ms,
                        std::int64_t end_ms) {

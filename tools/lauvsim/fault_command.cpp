@@ -4,7 +4,6 @@
 // scenario file's keys, as options; the daemon checks them as it checks a
 // scenario's, and logs why it refuses one.
 #include <chrono>
-#include <cstring>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -20,6 +19,7 @@
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/drivers/fault.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
+#include "lauv/idl/bounded_string.hpp"
 
 namespace lauv::tools {
 namespace {
@@ -57,19 +57,12 @@ bool wait_until(const std::function<bool()>& done, double seconds) {
   return true;
 }
 
-template <std::size_t N>
-void copy_text(char (&to)[N], const std::string& from) {
-  std::strncpy(to, from.c_str(), N - 1);
-  to[N - 1] = '\0';
-}
-
 lauv_msg_FaultCommand command_of(const FaultArgs& a) {
   lauv_msg_FaultCommand c{};
-  copy_text(c.header.vehicle, a.vehicle);
   c.clear_id = a.clear;
   c.kind = a.kind;
-  copy_text(c.device, a.device);
-  copy_text(c.field, a.field);
+  idl::set_bounded_text(c.device, a.device);
+  idl::set_bounded_text(c.field, a.field);
   c.element = a.element;
   c.fin = a.fin;
   c.duration = a.duration;

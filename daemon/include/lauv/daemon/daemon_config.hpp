@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lauv/dds/domain.hpp"
@@ -146,6 +147,10 @@ struct DaemonConfig {
 /// The world of the configuration: its options and environment, the loop
 /// period as the step and the master seed.
 model::WorldConfig world_config(const DaemonConfig& c);
+/// The vehicle called `name`, nullptr if there is none (its index: the
+/// pointer less vehicles.data()).
+const VehicleConfig* find_vehicle(const std::vector<VehicleConfig>& vehicles,
+                                  std::string_view name) noexcept;
 /// One vehicle's actuator drivers, from its device file, at the loop period.
 drivers::ActuatorDriverConfig actuator_config(const VehicleConfig& v, platform::Duration period);
 

@@ -117,7 +117,6 @@ class Simulation {
   std::vector<drivers::ActuatorDrivers> actuators_;
   std::vector<drivers::VehicleSensors> sensors_;
   std::vector<drivers::VehicleFaults> faults_;
-  bool faults_started_ = false;  // advance_faults() ran for t = 0
   int faults_active_ = 0;
   std::uint32_t next_fault_id_ = 0;       // a commanded fault's: after the scenario's
   std::vector<FaultEvent> fault_events_;  // capacity reserved: no allocation in step()
