@@ -172,11 +172,13 @@ ws.on("open", () => {
   }
   if (stallAfter >= 0) {
     setTimeout(() => {
-      ws._socket.pause(); // nothing more is read: the kernel's buffers, then the server's queue, fill
+      // ws's own pause: a bare ws._socket.pause() is undone by ws itself, which
+      // resumes the socket whenever its frame parser drains (receiverOnDrain).
+      ws.pause(); // nothing more is read: the kernel's buffers, then the server's queue, fill
       console.error("stalled");
       if (stallFor >= 0) {
         setTimeout(() => {
-          ws._socket.resume();
+          ws.resume();
           summary.resumed_ms = ms();
           console.error("resumed");
         }, stallFor * 1000);
@@ -187,7 +189,7 @@ ws.on("open", () => {
 ws.on("unexpected-response", (_, res) => { failed = `HTTP ${res.statusCode}`; });
 
 setTimeout(() => {
-  if (stallAfter >= 0) ws._socket.resume();
+  if (stallAfter >= 0) ws.resume();
   summary.failed = failed;
   summary.connected = summary.serverInfo !== null;
   process.stdout.write(JSON.stringify(summary) + "\n", () => process.exit(summary.connected ? 0 : 1));
