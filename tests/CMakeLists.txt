@@ -32,6 +32,7 @@ if(NOT LAUV_SANITIZER AND NOT CMAKE_CROSSCOMPILING)
 endif()
 add_subdirectory(rt_tests)
 add_subdirectory(bridge)
+add_subdirectory(security)  # DDS Security between real processes
 add_subdirectory(golden)  # golden values per architecture (docs/arm64.md)
 add_subdirectory(console)
 add_subdirectory(foxglove)

@@ -141,6 +141,29 @@ CLI::Validator input_file(const std::string& option, EmptyValue empty) {
       "", "input file");
 }
 
+CLI::Validator security_directory(const std::string& option) {
+  return CLI::Validator(
+      [option](std::string& text) -> std::string {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(text, ec))
+          throw_file_error(option + ": " + text + ": no such directory", kExitNoInput);
+        const std::string problem = dds::security_problem(dds::security_files_in(text));
+        if (!problem.empty())
+          throw_file_error(option + ": " + text + ": " + problem, kExitNoInput);
+        return "";
+      },
+      "", "identity directory");
+}
+
+CLI::Option* add_security_option(CLI::App& app, std::string& directory) {
+  return app
+      .add_option("--security", directory,
+                  "DDS Security: this process's identity directory (scripts/lauvsim-pki issue; "
+                  "docs/security.md); none: off")
+      ->type_name("DIR")
+      ->check(security_directory("--security"));
+}
+
 CLI::Validator output_file(const std::string& option) {
   return CLI::Validator(
       [option](std::string& text) -> std::string {

@@ -71,6 +71,10 @@ DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
     c.dds.domain = *o.domain;
     origin.override_key("dds.domain", "--domain");
   }
+  if (!o.security.empty()) {
+    c.dds.security = dds::security_files_in(o.security);
+    origin.override_key("dds.security", "--security");
+  }
   validate(c, origin);
   if (!o.record.empty() && !c.dds.enabled) {
     throw model::ConfigFileError(c.source, origin.line("dds.enabled"), "dds.enabled",
@@ -232,10 +236,14 @@ std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Sc
         "even if killed)",
         options.record.string());
   }
-  spdlog::info("DDS: domain {}, {}; {} vehicle(s), topics '<vehicle>/<device>'", config.dds.domain,
+  spdlog::info("DDS: domain {}, {}; {} vehicle(s), topics '<vehicle>/<device>'; {}",
+               config.dds.domain,
                config.dds.profile.empty() ? std::string("loopback profile (lo, no multicast)")
                                           : "profile " + config.dds.profile.string(),
-               config.vehicles.size());
+               config.vehicles.size(),
+               config.dds.security.enabled()
+                   ? "DDS Security on (identity " + config.dds.security.certificate.string() + ")"
+                   : std::string("DDS Security off: any participant on the domain may command"));
   return std::nullopt;
 }
 

@@ -21,6 +21,7 @@ dds::DomainConfig domain_of(const DaemonConfig& c) {
   d.domain_id = c.dds.domain;
   d.profile = c.dds.profile;
   d.writer_linger = kWriterLinger;
+  d.security = c.dds.security;
   return d;
 }
 

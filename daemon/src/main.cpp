@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   auto* domain = app.add_option(
       "--domain", o.domain.emplace(),
       "DDS domain id (0.." + std::to_string(lauv::dds::kMaxDomainId) + "), overrides the file");
+  std::string security;
+  cli::add_security_option(app, security);
   std::string record;
   app.add_option("--record", record,
                  "Record every published and received DDS sample to this MCAP file");
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     o.seed.reset();
   if (domain->count() == 0)
     o.domain.reset();
+  o.security = security;
   o.record = record;
   if (!scenario.empty())
     o.scenario = scenario;

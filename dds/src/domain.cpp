@@ -26,7 +26,7 @@ std::string cyclone_config_xml(const DomainConfig& c) {
     if (!f)
       throw std::runtime_error("cannot read the Cyclone DDS profile '" + c.profile.string() + "'");
     std::ostringstream s;
-    s << f.rdbuf() << linger_fragment(c);
+    s << f.rdbuf() << linger_fragment(c) << security_xml(c.security);
     return s.str();
   }
   std::ostringstream x;
@@ -39,7 +39,7 @@ std::string cyclone_config_xml(const DomainConfig& c) {
   for (const std::string& p : c.peers)
     x << "<Peer address=\"" << p << "\"/>";
   x << "</Peers></Discovery><Tracing><Verbosity>none</Verbosity></Tracing></Domain></CycloneDDS>"
-    << linger_fragment(c);
+    << linger_fragment(c) << security_xml(c.security);
   return x.str();
 }
 
@@ -54,6 +54,8 @@ Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_
   if (const std::string problem = domain_id_problem(config.domain_id); !problem.empty())
     throw DdsError("use domain " + std::to_string(config.domain_id) + ", which " + problem,
                    DDS_RETCODE_BAD_PARAMETER);
+  if (const std::string problem = security_problem(config.security); !problem.empty())
+    throw DdsError("DDS Security: " + problem, DDS_RETCODE_BAD_PARAMETER);
   const std::string xml = cyclone_config_xml(config);
   domain_ = dds_create_domain(config.domain_id, xml.c_str());
   if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET)
@@ -67,7 +69,15 @@ Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_
     const int rc = participant_;
     if (domain_ > 0)
       dds_delete(domain_);
-    check(rc, ("create a participant in DDS domain " + std::to_string(config.domain_id)).c_str());
+    // With security, Cyclone refuses a participant whose certificate, key or
+    // signed documents do not verify (its log says which, when tracing is on).
+    const std::string what =
+        "create a participant in DDS domain " + std::to_string(config.domain_id) +
+        (config.security.enabled()
+             ? " with DDS Security (certificate " + config.security.certificate.string() +
+                   "; do the CAs, the key and the signed documents match?)"
+             : "");
+    check(rc, what.c_str());
   }
 }
 

@@ -125,7 +125,7 @@ void serialize(A& a, VehicleTopic& t) {
   serialize_topic(a, t);
 }
 
-/// One side's domain and profile (dds::DomainConfig's file keys).
+/// One side's domain, profile and security (dds::DomainConfig's file keys).
 template <class A>
 void serialize_side(A& a, dds::DomainConfig& d, const char* domain_doc) {
   a.field("domain", d.domain_id,
@@ -137,6 +137,9 @@ void serialize_side(A& a, dds::DomainConfig& d, const char* domain_doc) {
           {.what = "Cyclone DDS profile",
            .doc = "Cyclone XML, relative to this file; none or \"\": the built-in loopback"});
   a.rule("profile", [&](const auto&) { return profile_problem(d.profile); });
+  a.section("security", d.security,
+            {.doc = "DDS Security on this side: the bridge's identity (docs/security.md); none: "
+                    "off"});
 }
 
 /// The routes of `list` (to_shore or to_vehicle): the catalogue, the direction, no topic twice.

@@ -35,6 +35,7 @@ struct Options {
   std::string config;
   std::optional<std::uint32_t> vehicle_domain, shore_domain;
   std::optional<std::string> vehicle_profile, shore_profile, vehicle;
+  std::string security;  // DDS Security identity directory, both sides; empty: the file's
   std::optional<double> budget, report_period;
   std::string json_summary;
   double duration_s = 0;
@@ -105,6 +106,11 @@ int run(const Options& o) {
   replace(c.shore_side.domain_id, o.shore_domain, "shore_side.domain", "--shore-domain");
   replace(c.vehicle_side.profile, o.vehicle_profile, "vehicle_side.profile", "--vehicle-profile");
   replace(c.shore_side.profile, o.shore_profile, "shore_side.profile", "--shore-profile");
+  if (!o.security.empty()) {
+    c.vehicle_side.security = c.shore_side.security = lauv::dds::security_files_in(o.security);
+    origin.override_key("vehicle_side.security", "--security");
+    origin.override_key("shore_side.security", "--security");
+  }
   replace(c.budget_bytes_per_s, o.budget, "budget_bytes_per_s", "--budget");
   replace(c.report_period_s, o.report_period, "report_period_s", "--report-period");
   validate(c, origin);
@@ -187,6 +193,10 @@ int main(int argc, char** argv) {
   app.add_option("--shore-profile", o.shore_profile,
                  "Cyclone XML for the shore side (\"\": built-in loopback)")
       ->check(cli::input_file("--shore-profile", cli::EmptyValue::kMeansBuiltIn));
+  cli::add_security_option(app, o.security)
+      ->description(
+          "DDS Security on both sides: the bridge's identity directory "
+          "(scripts/lauvsim-pki issue; docs/security.md); none: the file's");
   app.add_option("--budget", o.budget,
                  "link budget, bytes/s of serialized payload (0: none; default: the file's, "
                  "else 1000)");

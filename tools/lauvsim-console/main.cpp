@@ -43,6 +43,7 @@ constexpr auto kPoll = std::chrono::milliseconds(50);
 struct Options {
   std::uint32_t domain = kShoreDomain;
   std::string profile;
+  std::string security;  // DDS Security identity directory; empty: off
   std::vector<std::string> vehicles;
   bool lines = false;
   std::string abort_vehicle;
@@ -189,6 +190,7 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile,
                  "Cyclone XML profile (config/cyclonedds/shore-link.xml); \"\": loopback")
       ->check(cli::input_file("--profile", cli::EmptyValue::kMeansBuiltIn));
+  cli::add_security_option(app, o.security);
   const CLI::Validator vehicle_name = cli::vehicle_name();
   app.add_option("--vehicle", o.vehicles, "follow this vehicle before it is discovered (repeat)")
       ->check(vehicle_name);
@@ -243,6 +245,8 @@ int main(int argc, char** argv) {
     lauv::dds::DomainConfig domain;
     domain.domain_id = o.domain;
     domain.profile = o.profile;
+    if (!o.security.empty())
+      domain.security = lauv::dds::security_files_in(o.security);
     ShoreSubscriber sub(domain);
     ViewSet views;
     for (const std::string& v : o.vehicles)

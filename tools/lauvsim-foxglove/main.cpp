@@ -33,6 +33,7 @@ constexpr auto kPoll = std::chrono::milliseconds(5);
 struct Options {
   std::uint32_t domain = lauv::dds::kDefaultDomain;
   std::string profile;
+  std::string security;  // DDS Security identity directory; empty: off
   std::string vehicle_file;
   lauv::foxglove::ServerOptions server;
   double duration_s = 0;
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile,
                  "Cyclone XML profile (config/cyclonedds/shore-link.xml); \"\": loopback")
       ->check(cli::input_file("--profile", cli::EmptyValue::kMeansBuiltIn));
+  cli::add_security_option(app, o.security);
   app.add_option("--address", o.server.address,
                  "IP address to listen on (127.0.0.1: this machine only; 0.0.0.0: every "
                  "interface, anyone on the network can watch)");
@@ -101,6 +103,8 @@ int main(int argc, char** argv) {
     lauv::dds::DomainConfig domain;
     domain.domain_id = o.domain;
     domain.profile = o.profile;
+    if (!o.security.empty())
+      domain.security = lauv::dds::security_files_in(o.security);
     foxglove::DdsChannels channels(domain, vehicle, server);
     // One line a script can wait for (with --port 0, the port it got).
     std::printf("lauvsim-foxglove: serving ws://%s:%u (foxglove.websocket.v1), DDS domain %u\n",

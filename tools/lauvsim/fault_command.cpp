@@ -36,6 +36,7 @@ struct FaultArgs {
   int clear = -1;
   std::uint32_t domain = dds::kDefaultDomain;
   std::string profile;
+  std::string security;  // DDS Security identity directory; empty: off
   double timeout = 10.0;
 };
 
@@ -90,6 +91,8 @@ void run_fault(const FaultArgs& a) {
   dds::DomainConfig domain;
   domain.domain_id = a.domain;
   domain.profile = a.profile;
+  if (!a.security.empty())
+    domain.security = dds::security_files_in(a.security);
   dds::Participant participant(domain);
   dds::Writer<lauv_msg_FaultCommand> writer(participant, drivers::topic::kFault,
                                             dds::StreamKind::kProtocol);
@@ -181,6 +184,7 @@ void add_fault_command(CLI::App& app) {
       ->check(cli::domain_id());
   sub->add_option("--profile", a->profile, "Cyclone XML profile; \"\": loopback")
       ->check(cli::input_file("--profile", cli::EmptyValue::kMeansBuiltIn));
+  cli::add_security_option(*sub, a->security);
   sub->add_option("--timeout", a->timeout, "How long to wait for the daemon, s")
       ->check(CLI::Range(0.1, 600.0));
   sub->callback([a] { run_fault(*a); });

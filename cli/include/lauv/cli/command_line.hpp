@@ -44,6 +44,15 @@ enum class EmptyValue { kIsMissing, kMeansBuiltIn };
 /// kExitNoInput, naming `option` and the file.
 CLI::Validator input_file(const std::string& option, EmptyValue empty = EmptyValue::kIsMissing);
 
+/// A DDS Security identity directory as scripts/lauvsim-pki issues it, with
+/// its six files readable (dds::security_problem); otherwise parse() exits
+/// with kExitNoInput, naming `option` and what is missing.
+CLI::Validator security_directory(const std::string& option);
+
+/// The option every DDS program has for DDS Security: `--security DIR`, into
+/// `directory` (empty: security off).
+CLI::Option* add_security_option(CLI::App& app, std::string& directory);
+
 /// An output file that can be created (it is, empty, if it did not exist);
 /// otherwise parse() exits with kExitCantCreate, naming `option` and the file.
 /// A program that writes it only at its end learns at its start that it cannot.

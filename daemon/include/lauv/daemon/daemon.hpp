@@ -47,6 +47,7 @@ struct DaemonOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::filesystem::path> scenario;
   std::optional<std::uint32_t> domain;  // DDS domain id
+  std::filesystem::path security;       // DDS Security identity directory; empty: the file's
   std::filesystem::path record;         // MCAP recording; empty: none
   std::filesystem::path trace;          // empty: none
   std::filesystem::path json_summary;   // empty: none

@@ -118,6 +118,7 @@ struct DdsConfig {
   double truth_rate_hz = 10.0;    // ground truth, per vehicle (whole ticks)
   double clock_rate_hz = 10.0;    // sim clock outside lock-step (every tick in lock-step)
   bool ros2 = false;              // also the ROS 2 form of the streams (docs/ros2.md)
+  dds::SecurityFiles security;    // DDS Security (docs/security.md); none named: off
 };
 
 /// Lock-step mode: the controllers that must acknowledge every tick.
@@ -308,6 +309,9 @@ void serialize(A& a, DdsConfig& d) {
           {.unit = "Hz", .whole_ticks = true, .doc = "lauvsim/clock outside lock-step"});
   a.field("ros2", d.ros2,
           {.doc = "true: also publish and subscribe the ROS 2 topics (docs/ros2.md)"});
+  a.section("security", d.security,
+            {.doc = "DDS Security: the identity and permissions files (docs/security.md); none: "
+                    "off"});
 }
 
 template <class A>

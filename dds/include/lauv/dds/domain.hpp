@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "lauv/dds/security.hpp"
+
 namespace lauv::dds {
 
 /// lauvsim's default DDS domain (the daemon's and its tools'): not 0, which
@@ -42,11 +44,14 @@ struct DomainConfig {
   /// lease ends (10 s): with Cyclone's 1 s, a process with several reliable
   /// writers then takes seconds to exit.
   std::optional<std::chrono::milliseconds> writer_linger;
+  /// DDS Security for this participant (security.hpp); none named: off.
+  SecurityFiles security;
 };
 
 /// The Cyclone XML of the built-in profile (or the profile file's content),
-/// followed by a fragment with `writer_linger` if it is set (Cyclone reads a
-/// comma-separated list of XML fragments; a later one wins).
+/// followed by a fragment with `writer_linger` if it is set and one with the
+/// security files if any (Cyclone reads a comma-separated list of XML
+/// fragments; a later one wins).
 /// Throws std::runtime_error if the profile file cannot be read.
 std::string cyclone_config_xml(const DomainConfig& config);
 
@@ -55,8 +60,8 @@ std::string cyclone_config_xml(const DomainConfig& config);
 class Participant {
  public:
   /// Throws DdsError (e.g. the domain id is out of range, the domain already
-  /// exists with another configuration in this process, or the interface
-  /// does not exist).
+  /// exists with another configuration in this process, the interface does
+  /// not exist, or a security file is missing or refused by Cyclone).
   explicit Participant(const DomainConfig& config);
   ~Participant();
   Participant(Participant&& o) noexcept;
