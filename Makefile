@@ -9,7 +9,7 @@ SHELL := /bin/bash
 CMAKE ?= cmake
 CTEST ?= ctest
 
-.PHONY: deps build run test test-release test-system test-asan test-tsan test-fuzz fuzz test-soak soak fault-soak test-arm64 package package-amd64 package-arm64 bench format format-check clean
+.PHONY: deps build run test test-release test-system test-asan test-tsan test-fuzz fuzz test-soak soak fault-soak test-arm64 package package-amd64 package-arm64 bench security-cost format format-check clean
 
 deps:
 	@scripts/install-deps
@@ -117,6 +117,10 @@ package-arm64:
 
 bench: build-release
 	build/release/bench/lauvsim-bench
+
+# What DDS Security costs, plain and secured in turns (docs/security.md).
+security-cost: build-release
+	rt_tests/security_cost --rounds 5
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -7,6 +7,9 @@
 // step between consecutive samples) and the loss (gaps in header.seq). Then
 // the baseline of the same machine: ddsperf ping/pong through the loopback
 // profile (config/cyclonedds/vehicle-local.xml), one-way = round trip / 2.
+// With --security PKI (scripts/lauvsim-pki), the daemon runs with the PKI's
+// daemon identity and this process with its observer identity (the cost of
+// DDS Security, docs/security.md); ddsperf stays without.
 #include <signal.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -118,7 +121,7 @@ int main(int argc, char** argv) {
                        "0 measured, 1 the daemon failed, 64 usage, 66 no such daemon binary, 69 "
                        "DDS unavailable, 73 cannot create an output file");
   int duration = 10, domain = 151, perf_domain = 152;
-  std::string json_path, lauvsimd = rt_tests::lauvsimd_path(), samples_path;
+  std::string json_path, lauvsimd = rt_tests::lauvsimd_path(), samples_path, pki;
   app.add_option("--duration", duration, "seconds of each measurement")
       ->check(CLI::Range(2, 86400));
   app.add_option("--domain", domain, "DDS domain of lauvsimd")->check(cli::domain_id());
@@ -127,6 +130,10 @@ int main(int argc, char** argv) {
                  "the daemon binary (default: this build's, else the installed one)")
       ->default_str("")  // a path of the build machine, not a value to show
       ->check(cli::input_file("--lauvsimd"));
+  app.add_option("--security", pki,
+                 "DDS Security: a PKI made by scripts/lauvsim-pki with identities 'daemon' and "
+                 "'observer' (none: off)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--json", json_path, "write the figures as JSON")
       ->check(cli::output_file("--json"));
   app.add_option("--latencies", samples_path, "write every latency (topic us) to this file")
@@ -155,6 +162,8 @@ int main(int argc, char** argv) {
 
   dds::DomainConfig dc;
   dc.domain_id = static_cast<std::uint32_t>(domain);
+  if (!pki.empty())
+    dc.security = dds::security_files_in(pki + "/identities/observer");
   std::vector<std::unique_ptr<TopicProbe>> topics;
   std::unique_ptr<dds::Participant> participant;
   try {
@@ -184,11 +193,23 @@ int main(int argc, char** argv) {
   const std::string daemon_log = std::string(dir) + "/lauvsimd.log";
   rt_tests::SpawnOptions daemon_output;
   daemon_output.output = daemon_log;
-  const pid_t daemon =
-      rt_tests::spawn({lauvsimd, "--config", cfg, "--mode", "realtime", "--duration",
-                       std::to_string(duration), "--domain", std::to_string(domain)},
-                      daemon_output);
-  int daemon_rc = daemon > 0 ? rt_tests::wait_exit(daemon) : -1;
+  std::vector<std::string> daemon_args{lauvsimd,
+                                       "--config",
+                                       cfg,
+                                       "--mode",
+                                       "realtime",
+                                       "--duration",
+                                       std::to_string(duration),
+                                       "--domain",
+                                       std::to_string(domain)};
+  if (!pki.empty())
+    daemon_args.insert(daemon_args.end(), {"--security", pki + "/identities/daemon"});
+  const auto daemon_start = std::chrono::steady_clock::now();
+  const pid_t daemon = rt_tests::spawn(daemon_args, daemon_output);
+  double daemon_cpu_s = 0;
+  int daemon_rc = daemon > 0 ? rt_tests::wait_exit(daemon, &daemon_cpu_s) : -1;
+  const double daemon_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - daemon_start).count();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last samples
   stop.store(true);
   ws.wake();
@@ -199,7 +220,16 @@ int main(int argc, char** argv) {
 
   nlohmann::json j;
   j["config"] = {{"duration_s", duration}, {"domain", domain}, {"lauvsimd", lauvsimd}};
+  j["config"]["security"] = !pki.empty();
   j["lauvsimd_exit"] = daemon_rc;
+  // The whole process, every thread (loop, DDS publisher and receiver,
+  // Cyclone's own), start-up and shut-down included.
+  j["lauvsimd_cpu"] = {{"cpu_s", daemon_cpu_s},
+                       {"wall_s", daemon_wall_s},
+                       {"load_pct", 100.0 * daemon_cpu_s / daemon_wall_s}};
+  std::printf("lauvsimd%s: %.2f s of CPU in %.2f s (%.2f %% of one core, every thread)\n",
+              pki.empty() ? "" : " with DDS Security", daemon_cpu_s, daemon_wall_s,
+              100.0 * daemon_cpu_s / daemon_wall_s);
   j["jitter_definition"] =
       "|inter-arrival time - nominal period| of consecutive samples (seq+1), us";
   std::ofstream lat;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cerrno>
@@ -56,13 +57,20 @@ pid_t spawn(std::vector<std::string> args, const SpawnOptions& o) {
   return rc == 0 ? pid : -1;
 }
 
-int wait_exit(pid_t pid) {
+int wait_exit(pid_t pid, double* cpu_seconds) {
   int status = 0;
+  rusage usage{};
   pid_t r;
-  while ((r = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+  while ((r = wait4(pid, &status, 0, &usage)) < 0 && errno == EINTR) {
   }
   if (r < 0)
     return -1;
+  if (cpu_seconds != nullptr) {
+    auto seconds = [](const timeval& t) {
+      return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6;
+    };
+    *cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 

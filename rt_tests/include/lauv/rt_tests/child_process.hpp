@@ -19,6 +19,7 @@ struct SpawnOptions {
 /// Starts args[0] (looked up in PATH) with `args`; the pid, or -1.
 pid_t spawn(std::vector<std::string> args, const SpawnOptions& options = {});
 /// Waits for `pid`: its exit code, 128 + the signal that ended it, or -1.
-int wait_exit(pid_t pid);
+/// `cpu_seconds`, if given, gets the user + system CPU time it used.
+int wait_exit(pid_t pid, double* cpu_seconds = nullptr);
 
 }  // namespace lauv::rt_tests
