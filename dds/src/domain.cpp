@@ -55,7 +55,7 @@ Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_
     throw DdsError("use domain " + std::to_string(config.domain_id) + ", which " + problem,
                    DDS_RETCODE_BAD_PARAMETER);
   if (const std::string problem = security_problem(config.security); !problem.empty())
-    throw DdsError("DDS Security: " + problem, DDS_RETCODE_BAD_PARAMETER);
+    throw DdsError("use the DDS Security files: " + problem, DDS_RETCODE_BAD_PARAMETER);
   const std::string xml = cyclone_config_xml(config);
   domain_ = dds_create_domain(config.domain_id, xml.c_str());
   if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET)

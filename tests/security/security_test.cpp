@@ -3,7 +3,7 @@
 // console with theirs, all made by scripts/lauvsim-pki; and participants in
 // this process without an identity, with one whose permissions do not grant
 // commands, and with permissions signed by a CA the daemon does not trust.
-// Each test has its own domain id (202..208).
+// Each test has its own domain id (202..209).
 #include "lauv/dds/security.hpp"
 
 #include <gtest/gtest.h>
@@ -65,13 +65,31 @@ class DdsSecurity : public ::testing::Test {
       fs::copy_file(real / f, intruder / f);
     for (const char* f : {"permissions_ca.pem", "governance.p7s", "permissions.p7s"})
       fs::copy_file(rogue / f, intruder / f);
+    // CVE-2023-24011: Cyclone 0.10.2 verifies a signed document against the
+    // signer certificate it carries, chained to the permissions CA. The
+    // self-signer signs a command grant with its own identity key; with one CA
+    // for both, that would chain. lauvsim-pki keeps two (docs/security.md).
+    const fs::path self = pki_->path() / "self-signer";
+    fs::create_directories(self);
+    for (const char* f : {"identity_ca.pem", "cert.pem", "key.pem"})
+      fs::copy_file(real / f, self / f);
+    fs::copy_file(real / "identity_ca.pem", self / "permissions_ca.pem");
+    const std::string sign = "openssl smime -sign -text -signer " + (real / "cert.pem").string() +
+                             " -inkey " + (real / "key.pem").string();
+    ASSERT_EQ(shell(sign + " -in " + dir + "/pki/governance.xml -out " +
+                    (self / "governance.p7s").string()),
+              0);
+    ASSERT_EQ(shell(sign + " -in " + (rogue / "permissions.xml").string() + " -out " +
+                    (self / "permissions.p7s").string()),
+              0);
   }
   static void TearDownTestSuite() {
     delete pki_;
     pki_ = nullptr;
   }
   static fs::path identity(const std::string& name) {
-    return name == "intruder" ? pki_->path() / "intruder" : pki_->path() / "pki/identities" / name;
+    return name == "intruder" || name == "self-signer" ? pki_->path() / name
+                                                       : pki_->path() / "pki/identities" / name;
   }
   static dds::DomainConfig secured(std::uint32_t domain, const std::string& name) {
     dds::DomainConfig d = test_domain(domain);
@@ -230,6 +248,25 @@ TEST_F(DdsSecurity, PermissionsSignedByAnotherCaMoveNothing) {
   EXPECT_EQ(daemon_summary()["vehicles"][0]["rpm"].get<double>(), 0.0);
 }
 
+// CVE-2023-24011 does not open the daemon: permissions its holder signed
+// with its own identity key (which Cyclone 0.10.2 itself accepts locally
+// when the permissions CA is the identity CA) do not chain to the daemon's
+// permissions CA, which signs documents and never certificates.
+TEST_F(DdsSecurity, PermissionsItsHolderSignedMoveNothing) {
+  constexpr int kDomain = 208;
+  auto daemon = start_daemon(kDomain);
+  ASSERT_TRUE(daemon->wait_for_log("ready:", 30s)) << daemon->err();
+  dds::Participant self_signer(secured(kDomain, "self-signer"));
+  Collector<lauv_msg_ThrusterState> state(self_signer, "lauv_1/thruster/state");
+  dds::Writer<lauv_msg_ThrusterCommand> cmd(self_signer, "lauv_1/thruster/command",
+                                            dds::StreamKind::kCommand);
+  command_thrust(cmd, 4s);
+  EXPECT_EQ(cmd.matched(), 0u);
+  EXPECT_EQ(state.size(), 0u);
+  stop_and_expect_exit_0(*daemon);
+  EXPECT_EQ(daemon_summary()["dds"]["commands_accepted"], 0);
+}
+
 // The controller identity flies the default mission in lock-step, and the
 // run is the same bits as without security.
 TEST_F(DdsSecurity, TheControllerFliesTheMissionWithTheSameStateHashAsWithoutSecurity) {
@@ -312,7 +349,7 @@ TEST_F(DdsSecurity, AnIncompleteOrMissingIdentityIsNamed) {
   EXPECT_NE(bad_dir.err.find("--security"), std::string::npos) << bad_dir.err;
 
   // In the file: every key but one; the error names the file, the line and the key.
-  std::string text = with_dds(default_config_text(), 208);
+  std::string text = with_dds(default_config_text(), 209);
   const fs::path id = identity("daemon");
   std::string block = "\n  security:";
   for (const auto& [key, file] :
