@@ -35,7 +35,7 @@ lauv_system_test(boot TIMEOUT 900
 set(previous system.boot)
 foreach(c install ready_after_notify status_line watchdog_restart journal_priorities
     sandbox_writes capabilities syscall_filter realtime_limits stop_clean_recording
-    upgrade_keeps_config realtime_60s_figures purge)
+    credentials upgrade_keeps_config realtime_60s_figures purge)
   lauv_system_test(${c} TIMEOUT 300 COMMAND bash ${check} ${c} ${state}
     PROPERTIES FIXTURES_REQUIRED system_container DEPENDS ${previous})
   set(previous system.${c})

@@ -312,6 +312,38 @@ stop_clean_recording)
   ic systemctl start lauvsimd
   ;;
 
+# DDS Security as docs/security.md deploys it: the daemon's identity in
+# /etc/lauvsim/security (root's, 0600), the drop-in systemd/lauvsimd-security.conf
+# handing it over as credentials. The daemon starts with it, reads it from its
+# credentials directory, and its user cannot read the originals.
+credentials)
+  pki=$LAUV_STATE/pki
+  rm -rf "$pki"
+  "$here/../../scripts/lauvsim-pki" init "$pki" >/dev/null
+  "$here/../../scripts/lauvsim-pki" issue "$pki" daemon --role daemon >/dev/null
+  ic install -d -m 0700 /etc/lauvsim/security
+  for f in identity_ca.pem cert.pem key.pem permissions_ca.pem governance.p7s permissions.p7s; do
+    ic sh -c "umask 077 && cat >/etc/lauvsim/security/$f" <"$pki/identities/daemon/$f"
+  done
+  d=/etc/systemd/system/lauvsimd.service.d
+  ic mkdir -p $d
+  ic tee $d/security.conf <"$here/../../systemd/lauvsimd-security.conf" >/dev/null
+  ic systemctl daemon-reload
+  ic systemctl restart lauvsimd
+  wait_state lauvsimd 15 active || bad "lauvsimd is not active with the credentials"
+  log=$(unit_log lauvsimd 60)
+  grep "DDS Security" <<<"$log" | tail -n 1
+  grep -q "DDS Security on (identity /run/credentials/lauvsimd.service/cert.pem)" <<<"$log" ||
+    bad "the daemon did not start with the identity from its credentials"
+  if ic runuser -u lauvsim -- cat /etc/lauvsim/security/key.pem >/dev/null 2>&1; then
+    bad "the service's user can read the key in /etc/lauvsim/security"
+  fi
+  ic rm -f $d/security.conf
+  ic systemctl daemon-reload
+  ic systemctl restart lauvsimd
+  wait_state lauvsimd 15 active || bad "lauvsimd is not active again without the drop-in"
+  ;;
+
 # A newer package installed over the running service restarts it with the
 # new binary and keeps the edited configuration files.
 upgrade_keeps_config)

@@ -10,7 +10,7 @@ endfunction()
 set(unit ${PROJECT_SOURCE_DIR}/systemd/lauvsimd.service)
 set(config ${PROJECT_SOURCE_DIR}/config/lauvsimd.yaml)
 lauv_add_script_test(systemd.unit_verify_and_security check_unit.sh
-  ${unit} $<TARGET_FILE:lauvsimd> ${config})
+  ${unit} $<TARGET_FILE:lauvsimd> ${config} ${PROJECT_SOURCE_DIR}/systemd/lauvsimd-security.conf)
 lauv_add_script_test(systemd.sysusers_creates_the_unit_user check_sysusers.sh
   ${PROJECT_SOURCE_DIR}/systemd/lauvsim.sysusers ${unit})
 # The filter is about the production binary: a sanitizer runtime makes system

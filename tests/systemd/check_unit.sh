@@ -3,13 +3,16 @@
 # complaint about it, scores <= 2.0 in `systemd-analyze security --offline`,
 # and agrees with the daemon's default configuration (real time, and DDS on
 # loopback only, which its IP filter allows and nothing else).
-#   check_unit.sh UNIT LAUVSIMD_BINARY CONFIG_YAML
+#   check_unit.sh UNIT LAUVSIMD_BINARY CONFIG_YAML [SECURITY_DROP_IN]
+# With the DDS Security drop-in (systemd/lauvsimd-security.conf), the unit
+# with it applied verifies as cleanly and scores <= 1.5.
 # verify needs ExecStart= to exist, so it checks a copy whose ExecStart= names
 # the built binary; User= is not resolved by verify (systemd 252), the user is
 # checked by check_sysusers.sh. Exit 77 (skip) only without systemd-analyze.
 set -euo pipefail
-unit=$1 binary=$2 config=$3
+unit=$1 binary=$2 config=$3 dropin=${4:-}
 max_exposure=2.0
+max_exposure_with_credentials=1.5
 
 if ! command -v systemd-analyze >/dev/null; then
   echo "SKIP: systemd-analyze not found (Debian package 'systemd', scripts/install-deps)"
@@ -27,6 +30,17 @@ sed "s|^ExecStart=/usr/sbin/lauvsimd |ExecStart=$binary |" "$unit" >"$tmp/lauvsi
 
 verify_unit "$tmp/lauvsimd.service" lauvsimd
 security_at_most "$unit" "$max_exposure"
+
+if [[ -n $dropin ]]; then
+  # A drop-in's lines after the unit's, in one file: what systemd merges.
+  mkdir -p "$tmp/with-credentials"
+  cat "$unit" "$dropin" >"$tmp/with-credentials/lauvsimd.service"
+  grep -q -- '--security %d' "$dropin" || bad "the drop-in does not pass the credentials directory"
+  sed "s|^ExecStart=/usr/sbin/lauvsimd |ExecStart=$binary |" "$tmp/with-credentials/lauvsimd.service" \
+    >"$tmp/lauvsimd.service"
+  verify_unit "$tmp/lauvsimd.service" lauvsimd
+  security_at_most "$tmp/with-credentials/lauvsimd.service" "$max_exposure_with_credentials"
+fi
 
 echo "== the unit and config/lauvsimd.yaml agree"
 priority=$(sed -n 's/^ *priority: *\([0-9]*\).*/\1/p' "$config" | head -n1)
