@@ -283,7 +283,9 @@ TEST_F(DdsSecurity, TheControllerFliesTheMissionWithTheSameStateHashAsWithoutSec
     a.args = {"--domain", std::to_string(domain), "--lockstep", "--mission",
               LAUV_SOURCE_DIR "/config/missions/dive-turn-surface.yaml"};
     if (secure) {
-      d.args.insert(d.args.end(), {"--security", identity("daemon").string()});
+      // Recording reads the daemon's own streams: its grant covers them.
+      d.args.insert(d.args.end(), {"--security", identity("daemon").string(), "--record",
+                                   (dir_ / (tag + ".mcap")).string()});
       a.args.insert(a.args.end(), {"--security", identity("controller").string()});
     }
     DaemonProcess daemon(dir_.path(), d);

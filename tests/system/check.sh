@@ -329,10 +329,10 @@ credentials)
   ic mkdir -p $d
   ic tee $d/security.conf <"$here/../../systemd/lauvsimd-security.conf" >/dev/null
   ic systemctl daemon-reload
-  ic systemctl restart lauvsimd
+  ic systemctl restart lauvsimd || true
   wait_state lauvsimd 15 active || bad "lauvsimd is not active with the credentials"
   log=$(unit_log lauvsimd 60)
-  grep "DDS Security" <<<"$log" | tail -n 1
+  grep "DDS Security" <<<"$log" | tail -n 1 || echo "$log"
   grep -q "DDS Security on (identity /run/credentials/lauvsimd.service/cert.pem)" <<<"$log" ||
     bad "the daemon did not start with the identity from its credentials"
   if ic runuser -u lauvsim -- cat /etc/lauvsim/security/key.pem >/dev/null 2>&1; then
@@ -340,7 +340,8 @@ credentials)
   fi
   ic rm -f $d/security.conf
   ic systemctl daemon-reload
-  ic systemctl restart lauvsimd
+  ic systemctl reset-failed lauvsimd || true
+  ic systemctl restart lauvsimd || true
   wait_state lauvsimd 15 active || bad "lauvsimd is not active again without the drop-in"
   ;;
 
