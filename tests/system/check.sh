@@ -338,7 +338,8 @@ credentials)
   if ic runuser -u lauvsim -- cat /etc/lauvsim/security/key.pem >/dev/null 2>&1; then
     bad "the service's user can read the key in /etc/lauvsim/security"
   fi
-  ic rm -f $d/security.conf
+  # What an administrator put there is theirs: purge would leave it.
+  ic rm -rf $d/security.conf /etc/lauvsim/security
   ic systemctl daemon-reload
   ic systemctl reset-failed lauvsimd || true
   ic systemctl restart lauvsimd || true
