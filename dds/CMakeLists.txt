@@ -8,6 +8,7 @@ add_library(lauv_dds
   src/endpoint.cpp
   src/serialized_reader.cpp
   src/security.cpp
+  src/discovery.cpp
 )
 add_library(lauv::dds ALIAS lauv_dds)
 target_include_directories(lauv_dds PUBLIC

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "lauv/dds/dds_error.hpp"
+#include "lauv/dds/discovery.hpp"
 
 namespace lauv::dds {
 
@@ -64,7 +65,13 @@ Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_
   // participant of it); the new participant joins that one.
   if (domain_ < 0)
     domain_ = 0;
-  participant_ = dds_create_participant(config.domain_id, nullptr, nullptr);
+  // Who this is, for the others' discovery data (discovery.hpp): a second
+  // simulator on the domain is then named, not just numbered.
+  dds_qos_t* qos = dds_create_qos();
+  const std::string description = participant_description();
+  dds_qset_userdata(qos, description.data(), description.size());
+  participant_ = dds_create_participant(config.domain_id, qos, nullptr);
+  dds_delete_qos(qos);
   if (participant_ < 0) {
     const int rc = participant_;
     if (domain_ > 0)

@@ -42,6 +42,8 @@ ReaderEntities open_reader(const Participant& p, const std::string& topic, const
       Entity(check(dds_create_topic(p.handle(), spec.descriptor, topic.c_str(), nullptr, nullptr),
                    ("create topic " + topic).c_str()));
   const Qos qos = make_qos(spec.kind, options);
+  if (options.reader_depth > 0)
+    dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, options.reader_depth);
   e.reader = Entity(check(dds_create_reader(p.handle(), e.topic.handle(), qos.get(), nullptr),
                           ("create reader " + topic).c_str()));
   return e;

@@ -12,6 +12,7 @@
 #include "lauv/autopilot/autopilot.hpp"
 #include "lauv/autopilot/estimator.hpp"
 #include "lauv/dds/dds_error.hpp"
+#include "lauv/dds/discovery.hpp"
 #include "lauv/dds/endpoint.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 #include "summary_report.hpp"
@@ -33,16 +34,32 @@ void copy_name(char (&dst)[32], const std::string& src) {
 }
 
 // One subscribed topic: its reader, what arrived, and when (wall) it last did.
+// It follows the first writer it hears (the daemon it started with): a second
+// simulator's samples on the same topic are dropped, and said so once.
 template <class T>
 struct Input {
+  const dds::Participant& participant;
   dds::Reader<T> reader;
   TopicCount count;
   std::uint64_t last_seq = 0;
   std::optional<Clock::time_point> last_arrival;
+  bool second_writer_reported = false;
 
   Input(const dds::Participant& p, const std::string& topic, dds::StreamKind kind,
         const dds::QosOptions& q)
-      : reader(p, topic, kind, q) {}
+      : participant(p), reader(p, topic, kind, q) {
+    reader.follow_first_writer();
+  }
+
+  void report_second_writer() {
+    if (second_writer_reported || reader.foreign_writer() == 0)
+      return;
+    second_writer_reported = true;
+    std::cerr << "lauvsim-autopilot: WARNING: a second writer of " << reader.topic() << ": "
+              << dds::describe_matched_writer(participant, reader.handle(), reader.foreign_writer())
+              << " (another simulator on this domain?); its samples are ignored, the autopilot "
+                 "keeps following the writer it started with\n";
+  }
 
   // Takes every sample available, in order, into `sink`.
   template <class Sink>
@@ -61,6 +78,7 @@ struct Input {
         sink(s);
       }
       last_arrival = Clock::now();
+      report_second_writer();
       if (n < 16)
         return;
     }
@@ -80,7 +98,10 @@ class Node {
         thruster_state_(participant_, topic(drivers::topic::kThrusterState),
                         dds::StreamKind::kSensor, qos_),
         fin_state_(participant_, topic(drivers::topic::kFinState), dds::StreamKind::kSensor, qos_),
-        clock_(participant_, drivers::topic::kClock, dds::StreamKind::kLatched, qos_),
+        // Deeper than the latched kind's 1: a second simulator's clock on the
+        // same instance must not push out a tick of ours before it is taken.
+        clock_(participant_, drivers::topic::kClock, dds::StreamKind::kLatched,
+               dds::QosOptions{.reliable_sensors = o.lockstep, .reader_depth = 64}),
         thruster_cmd_(participant_, topic(drivers::topic::kThrusterCommand),
                       dds::StreamKind::kCommand),
         fin_cmd_(participant_, topic(drivers::topic::kFinCommand), dds::StreamKind::kCommand),
@@ -134,6 +155,7 @@ class Node {
   bool phase_reported_ = false;
   int last_actuator_mode_ = -1;
   bool aborted_ = false;
+  bool clock_went_back_reported_ = false;
   RunSummary run_;
 };
 
@@ -179,6 +201,13 @@ std::optional<lauv_msg_SimClock> Node::drain_clock() {
     if (!newest || c.tick > newest->tick)
       newest = c;
   });
+  if (newest && newest->header.sim_time_ns < newest_clock_ns_ && !clock_went_back_reported_) {
+    clock_went_back_reported_ = true;
+    std::cerr << "lauvsim-autopilot: WARNING: the sim clock went back from "
+              << 1e-9 * static_cast<double>(newest_clock_ns_) << " s to "
+              << 1e-9 * static_cast<double>(newest->header.sim_time_ns)
+              << " s (did the daemon restart?); the autopilot keeps its own time\n";
+  }
   if (newest)
     newest_clock_ns_ = std::max(newest_clock_ns_, newest->header.sim_time_ns);
   return newest;
@@ -264,7 +293,11 @@ int Node::finish(int code, const std::string& result, const std::string& reason)
   }
   run_.result = result;
   run_.reason = reason;
-  auto add = [&](const auto& in) { run_.topics[in.reader.topic()] = in.count; };
+  auto add = [&](const auto& in) {
+    TopicCount c = in.count;
+    c.ignored = in.reader.foreign_samples();
+    run_.topics[in.reader.topic()] = c;
+  };
   add(imu_);
   add(depth_);
   add(dvl_);

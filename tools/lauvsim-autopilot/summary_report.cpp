@@ -53,6 +53,8 @@ void print_summary(std::ostream& out, const Autopilot& ap, const RunSummary& run
     out << " " << name << " " << c.samples;
     if (c.lost > 0)
       out << " (" << c.lost << " lost)";
+    if (c.ignored > 0)
+      out << " (" << c.ignored << " from a second writer, ignored)";
   }
   out << "\n";
 }
@@ -83,7 +85,7 @@ void write_json_summary(const std::filesystem::path& path, const Autopilot& ap,
     j["lockstep"] = {{"acks", run.acks}, {"last_tick", run.last_tick}};
   nlohmann::json topics = nlohmann::json::object();
   for (const auto& [name, c] : run.topics)
-    topics[name] = {{"samples", c.samples}, {"lost", c.lost}};
+    topics[name] = {{"samples", c.samples}, {"lost", c.lost}, {"ignored", c.ignored}};
   j["topics"] = topics;
   std::ofstream f(path);
   f << j.dump(2) << "\n";

@@ -14,7 +14,8 @@ namespace lauv::autopilot {
 
 struct TopicCount {
   std::uint64_t samples = 0;
-  std::uint64_t lost = 0;  // gaps in header.seq
+  std::uint64_t lost = 0;     // gaps in header.seq
+  std::uint64_t ignored = 0;  // from a second writer (another simulator), dropped
 };
 
 struct RunSummary {

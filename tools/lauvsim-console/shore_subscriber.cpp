@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "lauv/dds/discovery.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 
 namespace lauv::console {
@@ -18,7 +19,18 @@ struct ShoreSubscriber::VehicleReaders {
         lbl(p, dds::vehicle_topic(v, devices::Lbl::name), dds::StreamKind::kSensor),
         ctd(p, dds::vehicle_topic(v, devices::Ctd::name), dds::StreamKind::kSensor),
         thruster(p, dds::vehicle_topic(v, topic::kThrusterState), dds::StreamKind::kSensor),
-        fins(p, dds::vehicle_topic(v, topic::kFinState), dds::StreamKind::kSensor) {}
+        fins(p, dds::vehicle_topic(v, topic::kFinState), dds::StreamKind::kSensor) {
+    // Each stream from the writer it first came from (a second simulator's
+    // or bridge's samples are dropped and said so), until that one leaves.
+    truth.follow_first_writer();
+    depth.follow_first_writer();
+    gps.follow_first_writer();
+    dvl.follow_first_writer();
+    lbl.follow_first_writer();
+    ctd.follow_first_writer();
+    thruster.follow_first_writer();
+    fins.follow_first_writer();
+  }
 
   dds::Reader<lauv_msg_GroundTruth> truth;
   dds::Reader<lauv_msg_DepthSensor> depth;
@@ -32,9 +44,11 @@ struct ShoreSubscriber::VehicleReaders {
 
 namespace {
 
-// Takes everything `r` holds, each sample to `apply`; returns the count.
+// Takes everything `r` holds, each sample to `apply`; returns the count. A
+// second writer of the topic is named once in `reported`.
 template <class T, class Apply>
-std::size_t drain(dds::Reader<T>& r, Apply apply) {
+std::size_t drain(const dds::Participant& p, dds::Reader<T>& r, std::set<std::string>& reported,
+                  Apply apply) {
   T buf[16];
   std::size_t total = 0;
   for (int n; (n = r.take(buf)) > 0;) {
@@ -42,6 +56,11 @@ std::size_t drain(dds::Reader<T>& r, Apply apply) {
       apply(buf[i]);
     total += static_cast<std::size_t>(n);
   }
+  if (r.foreign_writer() != 0 && reported.insert(r.topic()).second)
+    spdlog::warn(
+        "console: a second writer of {}: {} (another simulator or bridge on this domain?); its "
+        "samples are ignored, the console keeps to the writer it started with",
+        r.topic(), dds::describe_matched_writer(p, r.handle(), r.foreign_writer()));
   return total;
 }
 
@@ -82,16 +101,18 @@ std::size_t ShoreSubscriber::poll(ViewSet& views, Clock::time_point now) {
   for (auto& [name, r] : readers_) {
     VehicleView& v = views.vehicle(name);
     auto into = [&](const auto& m) { v.apply(m, now); };
-    n += drain(r->truth, into);
-    n += drain(r->depth, into);
-    n += drain(r->gps, into);
-    n += drain(r->dvl, into);
-    n += drain(r->lbl, into);
-    n += drain(r->ctd, into);
-    n += drain(r->thruster, into);
-    n += drain(r->fins, into);
+    auto& seen = second_writer_reported_;
+    n += drain(participant_, r->truth, seen, into);
+    n += drain(participant_, r->depth, seen, into);
+    n += drain(participant_, r->gps, seen, into);
+    n += drain(participant_, r->dvl, seen, into);
+    n += drain(participant_, r->lbl, seen, into);
+    n += drain(participant_, r->ctd, seen, into);
+    n += drain(participant_, r->thruster, seen, into);
+    n += drain(participant_, r->fins, seen, into);
   }
-  n += drain(telemetry_, [&](const lauv_msg_DaemonTelemetry& m) { views.apply_telemetry(m, now); });
+  n += drain(participant_, telemetry_, second_writer_reported_,
+             [&](const lauv_msg_DaemonTelemetry& m) { views.apply_telemetry(m, now); });
   return n;
 }
 

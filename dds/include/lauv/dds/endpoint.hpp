@@ -143,7 +143,7 @@ class Reader {
       return got;
     int valid = 0;  // compact: drop the info-only samples (dispose, no writers)
     for (int i = 0; i < got; ++i) {
-      if (!infos[i].valid_data)
+      if (!infos[i].valid_data || !from_followed_writer(infos[i].publication_handle))
         continue;
       if (valid != i)
         out[static_cast<std::size_t>(valid)] = out[static_cast<std::size_t>(i)];
@@ -153,6 +153,16 @@ class Reader {
   }
   /// One sample; false if none.
   bool take_one(T& out) noexcept { return take(std::span<T>(&out, 1)) == 1; }
+  /// From now on take() keeps only the samples of the first writer it takes
+  /// one from, and drops (and counts) any other writer's while that one is
+  /// still matched: a second simulator's clock or streams never mix with the
+  /// ones a controller started with, and a restarted bridge or daemon (the
+  /// first writer gone) is followed again.
+  void follow_first_writer() noexcept { follow_first_ = true; }
+  /// Samples dropped because another writer sent them, and the first such
+  /// writer (0: none; describe it with dds::describe_matched_writer).
+  std::uint64_t foreign_samples() const noexcept { return foreign_; }
+  dds_instance_handle_t foreign_writer() const noexcept { return foreign_writer_; }
   /// Writers currently matched.
   std::uint32_t matched() const noexcept {
     dds_subscription_matched_status_t s{};
@@ -163,9 +173,38 @@ class Reader {
   explicit operator bool() const noexcept { return static_cast<bool>(reader_); }
 
  private:
+  bool from_followed_writer(dds_instance_handle_t writer) noexcept {
+    if (!follow_first_)
+      return true;
+    if (followed_ == 0)
+      followed_ = writer;
+    if (writer == followed_)
+      return true;
+    if (!matched_writer(followed_)) {  // it left: follow the one that replaced it
+      followed_ = writer;
+      return true;
+    }
+    ++foreign_;
+    if (foreign_writer_ == 0)
+      foreign_writer_ = writer;
+    return false;
+  }
+
+  bool matched_writer(dds_instance_handle_t writer) const noexcept {
+    dds_instance_handle_t matched[16];
+    const dds_return_t n = dds_get_matched_publications(reader_.handle(), matched, 16);
+    for (dds_return_t i = 0; i < n && i < 16; ++i)
+      if (matched[i] == writer)
+        return true;
+    return false;
+  }
+
   Entity topic_;
   Entity reader_;
   std::string name_;
+  bool follow_first_ = false;
+  dds_instance_handle_t followed_ = 0, foreign_writer_ = 0;
+  std::uint64_t foreign_ = 0;
 };
 
 /// A reader of the topic a TopicSpec describes, for code that handles samples

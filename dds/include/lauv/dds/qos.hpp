@@ -32,6 +32,11 @@ enum class StreamKind { kSensor, kCommand, kLatched, kProtocol, kEvent };
 struct QosOptions {
   bool reliable_sensors = false;                                  // lock-step runs
   platform::Duration command_deadline = std::chrono::seconds(1);  // 0: none
+  /// A reader only: keep-last this many instead of its kind's depth (0: the
+  /// kind's). History is the reader's own choice, not matched with the
+  /// writer's: a latched topic's reader that must not lose a sample when a
+  /// second writer writes the same (unkeyed) instance keeps more than one.
+  std::int32_t reader_depth = 0;
 };
 
 struct QosDeleter {
