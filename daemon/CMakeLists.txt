@@ -16,6 +16,7 @@ add_library(lauv_daemon
   src/sample_publisher.cpp
   src/command_receiver.cpp
   src/dds_interface.cpp
+  src/other_simulators.cpp
   src/output_pump.cpp
   src/supervisor.cpp
   src/run_summary.cpp

@@ -75,6 +75,10 @@ DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
     c.dds.security = dds::security_files_in(o.security);
     origin.override_key("dds.security", "--security");
   }
+  if (o.allow_other_publishers) {
+    c.dds.refuse_other_publishers = false;
+    origin.override_key("dds.refuse_other_publishers", "--allow-other-publishers");
+  }
   validate(c, origin);
   if (!o.record.empty() && !c.dds.enabled) {
     throw model::ConfigFileError(c.source, origin.line("dds.enabled"), "dds.enabled",
@@ -220,6 +224,9 @@ std::optional<int> acquire(RunResources& r, const DaemonConfig& config, const Sc
     r.outgoing_sink = std::make_unique<QueueSink>(*r.outgoing, config.mode != RunMode::kRealtime);
     r.dds =
         std::make_unique<DdsInterface>(config, *r.outgoing, r.commands, r.fault_orders, &r.gate);
+  } catch (const OtherSimulatorError& e) {
+    spdlog::critical("{}", e.what());
+    return kExitTempFail;
   } catch (const std::exception& e) {
     spdlog::critical("cannot start the DDS side (domain {}): {}", config.dds.domain, e.what());
     return kExitUnavailable;
@@ -292,6 +299,7 @@ RunSummary summarise(const DaemonConfig& c, const RunResources& r, const Telemet
     d.commands_accepted = r.dds->commands_accepted();
     d.commands_rejected = r.dds->commands_rejected();
     d.commands_dropped = r.dds->commands_dropped();
+    d.other_publishers = r.dds->other_publishers();
     s.dds = d;
   }
   for (int v = 0; v < sim.vehicle_count(); ++v)

@@ -33,6 +33,7 @@ DdsInterface::DdsInterface(const DaemonConfig& config,
                            platform::SpscQueue<FaultOrder>& fault_orders, LockstepGate* gate)
     : config_(config),
       participant_(domain_of(config)),
+      others_(participant_, config),
       counters_(std::make_unique<CommandCounters[]>(config.vehicles.size())),
       publisher_(participant_, config, outgoing, counters_.get()),
       receiver_(participant_, config, commands, fault_orders, counters_.get(), gate),
@@ -91,6 +92,7 @@ void DdsInterface::publish_telemetry(const TelemetrySnapshot& t, std::int64_t ti
   m.degraded = degraded;
   m.faults_active = static_cast<std::uint32_t>(faults_active);
   m.fault_commands_rejected = receiver_.fault_commands_rejected();
+  m.other_publishers = others_.poll();
   telemetry_.write(m);
 }
 

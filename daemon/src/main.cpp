@@ -9,8 +9,8 @@ int main(int argc, char** argv) {
   CLI::App app{"lauvsimd: deterministic real-time simulator of LAUV-class AUVs.", "lauvsimd"};
   cli::use_conventions(app,
                        "0 finished, 1 the run failed, 64 usage, 66 no such input file, 69 DDS or "
-                       "real time unavailable, 73 cannot create an output file, 78 invalid "
-                       "configuration");
+                       "real time unavailable, 73 cannot create an output file, 75 another "
+                       "simulator on the DDS domain, 78 invalid configuration");
   // Every value's default is the configuration file's: there is none to show here.
   app.option_defaults()->always_capture_default(false);
   DaemonOptions o;
@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
       "DDS domain id (0.." + std::to_string(lauv::dds::kMaxDomainId) + "), overrides the file");
   std::string security;
   cli::add_security_option(app, security);
+  app.add_flag("--allow-other-publishers", o.allow_other_publishers,
+               "Run even if another simulator writes this daemon's topics on the domain");
   std::string record;
   app.add_option("--record", record,
                  "Record every published and received DDS sample to this MCAP file");

@@ -13,6 +13,7 @@ nlohmann::json dds_json(const DdsSummary& d) {
           {"commands_accepted", d.commands_accepted},
           {"commands_rejected", d.commands_rejected},
           {"commands_dropped", d.commands_dropped},
+          {"other_publishers", d.other_publishers},
           {"ros2", d.ros2 ? nlohmann::json{{"messages_written", d.ros2_written},
                                            {"write_errors", d.ros2_write_errors}}
                           : nlohmann::json(nullptr)}};

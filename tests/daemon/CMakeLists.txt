@@ -38,3 +38,10 @@ target_compile_definitions(lauvsimd_autopilot_test PRIVATE
   AUTOPILOT_EXE="$<TARGET_FILE:lauvsim-autopilot>")
 add_dependencies(lauvsimd_autopilot_test lauvsim-autopilot)
 lauv_add_test(daemon_fault_injection_test SOURCES fault_injection_test.cpp LIBS lauv::daemon)
+# A second lauvsimd on the domain of a lock-step flight: refused, or run with
+# the override while the autopilot keeps to its first daemon.
+lauv_add_lauvsimd_test(second_simulator_test SOURCES second_simulator_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(second_simulator_test PRIVATE
+  AUTOPILOT_EXE="$<TARGET_FILE:lauvsim-autopilot>")
+add_dependencies(second_simulator_test lauvsim-autopilot)

@@ -45,7 +45,8 @@ void require_node() {
 /// with a fault on its CTD every second (so that its faults topic has samples).
 std::unique_ptr<DaemonProcess> start_daemon(const TestDir& dir, int domain, const std::string& name,
                                             const std::string& vehicle, double speed,
-                                            double duration) {
+                                            double duration,
+                                            const std::vector<std::string>& extra = {}) {
   std::string text = with_dds(fast_config_text(), domain);
   text = replace_once(text, "name: lauv_1", "name: " + vehicle);
   const fs::path config = dir.write(name + ".yaml", text);
@@ -61,6 +62,7 @@ std::unique_ptr<DaemonProcess> start_daemon(const TestDir& dir, int domain, cons
             "--duration",     std::to_string(duration),
             "--scenario",     scenario.string(),
             "--json-summary", (dir / (name + ".json")).string()};
+  o.args.insert(o.args.end(), extra.begin(), extra.end());
   return std::make_unique<DaemonProcess>(dir.path(), o);
 }
 
@@ -156,8 +158,11 @@ TEST(FoxgloveLive, EveryTopicOfEveryVehicleIsAdvertisedAndDecodesWithItsSchema) 
   auto client = start_client(dir, "client", server.url, {"--seconds", "11"});
   ASSERT_TRUE(client->wait_for_log("subscribed", 20s)) << client->err();
   // A second vehicle, from a daemon started later, is advertised when found.
+  // Two daemons write two sim clocks on one domain: the second one must be
+  // told that this is meant (docs/topics.md, "One simulator per domain").
   std::this_thread::sleep_for(4s);
-  auto second = start_daemon(dir, kDomain, "lauvsimd_2", "lauv_2", 1.0, 10);
+  auto second = start_daemon(dir, kDomain, "lauvsimd_2", "lauv_2", 1.0, 10,
+                             {"--allow-other-publishers"});
   const json c = summary_of(*client);
   ASSERT_TRUE(c.is_object()) << client->out();
 

@@ -24,6 +24,9 @@ enum ExitCode : int {
   kExitUnavailable = 69,
   /// EX_CANTCREAT: an output file (a recording, a trace, a JSON summary) cannot be created.
   kExitCantCreate = 73,
+  /// EX_TEMPFAIL: not now: another simulator writes the daemon's topics on
+  /// its DDS domain (it may go; a later start may succeed).
+  kExitTempFail = 75,
   /// EX_CONFIG: a file's content is wrong (syntax, an unknown key, a value out
   /// of range, a file it names missing).
   kExitConfig = 78,

@@ -29,13 +29,15 @@ namespace lauv::daemon {
 // The daemon's exit codes are those of every program (lauv/cli/exit_code.hpp,
 // docs/cli.md): 0 finished, 1 the run failed, 64 usage, 66 a file named on the
 // command line missing, 69 DDS or real time unavailable, 73 an output file
-// cannot be created, 78 an invalid configuration, vehicle or scenario file.
+// cannot be created, 75 another simulator on the DDS domain, 78 an invalid
+// configuration, vehicle or scenario file.
 using cli::kExitCantCreate;
 using cli::kExitConfig;
 using cli::kExitFailed;
 using cli::kExitNoInput;
 using cli::kExitOk;
 using cli::kExitUnavailable;
+using cli::kExitTempFail;
 using cli::kExitUsage;
 
 /// Command-line overrides of the configuration file.
@@ -48,6 +50,7 @@ struct DaemonOptions {
   std::optional<std::filesystem::path> scenario;
   std::optional<std::uint32_t> domain;  // DDS domain id
   std::filesystem::path security;       // DDS Security identity directory; empty: the file's
+  bool allow_other_publishers = false;  // run even with another simulator on the domain
   std::filesystem::path record;         // MCAP recording; empty: none
   std::filesystem::path trace;          // empty: none
   std::filesystem::path json_summary;   // empty: none

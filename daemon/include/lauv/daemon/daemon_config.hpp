@@ -119,6 +119,9 @@ struct DdsConfig {
   double clock_rate_hz = 10.0;    // sim clock outside lock-step (every tick in lock-step)
   bool ros2 = false;              // also the ROS 2 form of the streams (docs/ros2.md)
   dds::SecurityFiles security;    // DDS Security (docs/security.md); none named: off
+  /// Before publishing, how long to look for another simulator on the domain.
+  platform::Duration discovery_wait = std::chrono::seconds(1);
+  bool refuse_other_publishers = true;  // found one: exit 75 (false: warn and run)
 };
 
 /// Lock-step mode: the controllers that must acknowledge every tick.
@@ -309,6 +312,13 @@ void serialize(A& a, DdsConfig& d) {
           {.unit = "Hz", .whole_ticks = true, .doc = "lauvsim/clock outside lock-step"});
   a.field("ros2", d.ros2,
           {.doc = "true: also publish and subscribe the ROS 2 topics (docs/ros2.md)"});
+  a.field(
+      "discovery_wait_s", d.discovery_wait,
+      {.unit = "s",
+       .range = model::between(0, 60),
+       .doc = "before publishing: how long to look for another simulator writing these topics"});
+  a.field("refuse_other_publishers", d.refuse_other_publishers,
+          {.doc = "another simulator found: refuse to start (exit 75); false: warn and run"});
   a.section("security", d.security,
             {.doc = "DDS Security: the identity and permissions files (docs/security.md); none: "
                     "off"});

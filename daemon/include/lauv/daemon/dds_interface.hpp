@@ -13,6 +13,7 @@
 #include "lauv/daemon/command_receiver.hpp"
 #include "lauv/daemon/daemon_config.hpp"
 #include "lauv/daemon/loop_runner.hpp"
+#include "lauv/daemon/other_simulators.hpp"
 #include "lauv/daemon/sample_publisher.hpp"
 #include "lauv/daemon/telemetry.hpp"
 #include "lauv/dds/domain.hpp"
@@ -45,10 +46,13 @@ class DdsInterface {
   std::uint64_t commands_rejected() const noexcept;
   std::uint64_t commands_accepted() const noexcept;
   std::uint64_t commands_dropped() const noexcept;
+  /// Other participants seen writing this daemon's topics (other_simulators.hpp).
+  std::uint32_t other_publishers() const noexcept { return others_.seen(); }
 
  private:
   const DaemonConfig& config_;
   dds::Participant participant_;
+  OtherSimulatorWatch others_;  // before any writer: looks for another simulator first
   std::unique_ptr<CommandCounters[]> counters_;
   SamplePublisher publisher_;
   CommandReceiver receiver_;

@@ -32,6 +32,7 @@ struct DdsSummary {
   std::uint64_t write_errors = 0;
   std::int64_t max_backlog = 0;
   std::int64_t samples_refused_by_queue = 0;
+  std::uint32_t other_publishers = 0;  // other participants seen writing our topics
   std::uint64_t commands_accepted = 0;
   std::uint64_t commands_rejected = 0;
   std::uint64_t commands_dropped = 0;
