@@ -2,7 +2,7 @@
 // session (its own server socket), reading the screen with capture-pane and
 // typing with send-keys. lauvsimd and lauvsim-bridge are real processes;
 // this test also reads the daemon's ground truth on the vehicle domain,
-// which the console never sees, to check what the screen says. Domains 184, 185.
+// which the console never sees, to check what the screen says. Domains 218, 219.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -110,7 +110,7 @@ class ConsoleScreen : public ::testing::Test {
 // errors, which share the bias, lie within 2 × (5 σ_w + 0.5 mm of rounding
 // to the screen's three decimals) of each other.
 TEST_F(ConsoleScreen, ShowsTheSensorDepthResumesAfterARestartAndSendsTheAbort) {
-  constexpr int kVehicle = 184, kShore = 185;
+  constexpr int kVehicle = 218, kShore = 219;
   constexpr double kRhoG = 1000.0 * 9.81;
   const double sigma_w = std::sqrt(20.0 * 20.0 + 40.0 * 40.0 / 12.0) / kRhoG;
   const double sigma_b = 500.0 / kRhoG;

@@ -515,7 +515,7 @@ TEST_F(LauvsimdDds, RunsWithTheShippedVehicleLocalProfile) {
 // conductivity, temperature and pressure, within 0.05 (a conductivity error of
 // 0.0003 S/m is about 0.003 of salinity).
 TEST_F(LauvsimdDds, CtdMeasuresTheConfiguredWaterColumn) {
-  constexpr int kDomain = 108;
+  constexpr int kDomain = 226;
   dds::Participant p(test_domain(kDomain));
   Collector<lauv_msg_Ctd> ctd(p, "lauv_1/ctd");
   Collector<lauv_msg_GroundTruth> truth(p, "lauv_1/truth");
