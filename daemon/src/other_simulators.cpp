@@ -46,10 +46,8 @@ OtherSimulatorWatch::OtherSimulatorWatch(const dds::Participant& participant,
 
 std::vector<std::string> OtherSimulatorWatch::newcomers() {
   std::vector<std::string> found;
-  for (const dds::RemoteWriter& w : watch_.poll()) {
-    if (reported_.insert(w.participant).second)
-      found.push_back(w.participant + " writes " + w.topic);
-  }
+  for (const dds::RemoteWriter& w : watch_.poll())
+    found.push_back(w.participant + " writes " + w.topic);
   seen_.store(static_cast<std::uint32_t>(watch_.participants_seen()), std::memory_order_relaxed);
   return found;
 }

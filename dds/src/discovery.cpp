@@ -2,9 +2,10 @@
 
 #include <unistd.h>
 
-#include <cerrno>
+#include <algorithm>
+#include <cerrno>  // program_invocation_short_name
 #include <cstdio>
-#include <utility>
+#include <iterator>
 
 #include "lauv/dds/dds_error.hpp"
 
@@ -88,8 +89,8 @@ std::vector<RemoteWriter> PublicationWatch::poll() {
       if (!infos[i].valid_data || e->participant_instance_handle == self_ ||
           topics_.count(e->topic_name) == 0)
         continue;
-      participants_.insert(guid_text(e->participant_key));
-      found.push_back({e->topic_name, describe_participant(participant_, e->participant_key)});
+      if (participants_.insert(guid_text(e->participant_key)).second)
+        found.push_back({e->topic_name, describe_participant(participant_, e->participant_key)});
     }
     dds_return_loan(reader_.handle(), samples, n);
   }

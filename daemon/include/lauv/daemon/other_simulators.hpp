@@ -8,7 +8,6 @@
 #pragma once
 
 #include <atomic>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,13 +40,13 @@ class OtherSimulatorWatch {
   std::uint32_t seen() const noexcept { return seen_.load(std::memory_order_relaxed); }
 
  private:
-  /// The writers found now, each participant logged once; their descriptions.
+  /// The participants found writing our topics since the last call, as
+  /// "<who> writes <topic>".
   std::vector<std::string> newcomers();
 
   dds::PublicationWatch watch_;
   std::uint32_t domain_;
-  std::set<std::string> reported_;
-  std::atomic<std::uint32_t> seen_{0};
+  std::atomic<std::uint32_t> seen_{0};  // watch_.participants_seen(), for other threads
 };
 
 }  // namespace lauv::daemon

@@ -27,21 +27,21 @@ std::string describe_participant(const Participant& p, const dds_guid_t& key);
 std::string describe_matched_writer(const Participant& p, dds_entity_t reader,
                                     dds_instance_handle_t writer);
 
-/// A writer of one of the watched topics in another participant.
+/// Another participant writing one of the watched topics.
 struct RemoteWriter {
-  std::string topic;
+  std::string topic;        // the first of the watched topics it was seen writing
   std::string participant;  // describe_participant()
 };
 
-/// Other participants' writers of `topics`, as discovery reports them. Not
-/// thread-safe: one thread polls it.
+/// The other participants that write any of `topics`, as discovery reports
+/// them. Not thread-safe: one thread polls it.
 class PublicationWatch {
  public:
   /// Throws DdsError.
   PublicationWatch(const Participant& p, std::vector<std::string> topics);
 
-  /// The writers discovered since the last call (each writer once), of
-  /// participants other than this one.
+  /// The participants other than this one seen writing a watched topic for
+  /// the first time since the last call: each participant once, ever.
   std::vector<RemoteWriter> poll();
   /// Every other participant seen writing a watched topic so far.
   std::size_t participants_seen() const noexcept { return participants_.size(); }
@@ -51,7 +51,7 @@ class PublicationWatch {
   std::set<std::string> topics_;
   Entity reader_;
   dds_instance_handle_t self_ = 0;
-  std::set<std::string> participants_;  // GUIDs as text
+  std::set<std::string> participants_;  // GUIDs as text, each reported once
 };
 
 }  // namespace lauv::dds
