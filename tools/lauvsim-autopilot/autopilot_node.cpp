@@ -43,7 +43,6 @@ struct Input {
   TopicCount count;
   std::uint64_t last_seq = 0;
   std::optional<Clock::time_point> last_arrival;
-  bool second_writer_reported = false;
 
   Input(const dds::Participant& p, const std::string& topic, dds::StreamKind kind,
         const dds::QosOptions& q)
@@ -52,11 +51,11 @@ struct Input {
   }
 
   void report_second_writer() {
-    if (second_writer_reported || reader.foreign_writer() == 0)
+    const dds_instance_handle_t other = reader.unreported_foreign_writer();
+    if (other == 0)
       return;
-    second_writer_reported = true;
     std::cerr << "lauvsim-autopilot: WARNING: a second writer of " << reader.topic() << ": "
-              << dds::describe_matched_writer(participant, reader.handle(), reader.foreign_writer())
+              << dds::describe_matched_writer(participant, reader.handle(), other)
               << " (another simulator on this domain?); its samples are ignored, the autopilot "
                  "keeps following the writer it started with\n";
   }
@@ -67,6 +66,7 @@ struct Input {
     T buf[16];
     for (;;) {
       const int n = reader.take(std::span<T>(buf, 16));
+      report_second_writer();  // also when every sample taken was the other's
       if (n <= 0)
         return;
       for (int i = 0; i < n; ++i) {
@@ -78,7 +78,6 @@ struct Input {
         sink(s);
       }
       last_arrival = Clock::now();
-      report_second_writer();
       if (n < 16)
         return;
     }

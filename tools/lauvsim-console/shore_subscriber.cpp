@@ -45,10 +45,9 @@ struct ShoreSubscriber::VehicleReaders {
 namespace {
 
 // Takes everything `r` holds, each sample to `apply`; returns the count. A
-// second writer of the topic is named once in `reported`.
+// second writer of the topic is named once.
 template <class T, class Apply>
-std::size_t drain(const dds::Participant& p, dds::Reader<T>& r, std::set<std::string>& reported,
-                  Apply apply) {
+std::size_t drain(const dds::Participant& p, dds::Reader<T>& r, Apply apply) {
   T buf[16];
   std::size_t total = 0;
   for (int n; (n = r.take(buf)) > 0;) {
@@ -56,11 +55,11 @@ std::size_t drain(const dds::Participant& p, dds::Reader<T>& r, std::set<std::st
       apply(buf[i]);
     total += static_cast<std::size_t>(n);
   }
-  if (r.foreign_writer() != 0 && reported.insert(r.topic()).second)
+  if (const dds_instance_handle_t other = r.unreported_foreign_writer(); other != 0)
     spdlog::warn(
         "console: a second writer of {}: {} (another simulator or bridge on this domain?); its "
         "samples are ignored, the console keeps to the writer it started with",
-        r.topic(), dds::describe_matched_writer(p, r.handle(), r.foreign_writer()));
+        r.topic(), dds::describe_matched_writer(p, r.handle(), other));
   return total;
 }
 
@@ -101,17 +100,16 @@ std::size_t ShoreSubscriber::poll(ViewSet& views, Clock::time_point now) {
   for (auto& [name, r] : readers_) {
     VehicleView& v = views.vehicle(name);
     auto into = [&](const auto& m) { v.apply(m, now); };
-    auto& seen = second_writer_reported_;
-    n += drain(participant_, r->truth, seen, into);
-    n += drain(participant_, r->depth, seen, into);
-    n += drain(participant_, r->gps, seen, into);
-    n += drain(participant_, r->dvl, seen, into);
-    n += drain(participant_, r->lbl, seen, into);
-    n += drain(participant_, r->ctd, seen, into);
-    n += drain(participant_, r->thruster, seen, into);
-    n += drain(participant_, r->fins, seen, into);
+    n += drain(participant_, r->truth, into);
+    n += drain(participant_, r->depth, into);
+    n += drain(participant_, r->gps, into);
+    n += drain(participant_, r->dvl, into);
+    n += drain(participant_, r->lbl, into);
+    n += drain(participant_, r->ctd, into);
+    n += drain(participant_, r->thruster, into);
+    n += drain(participant_, r->fins, into);
   }
-  n += drain(participant_, telemetry_, second_writer_reported_,
+  n += drain(participant_, telemetry_,
              [&](const lauv_msg_DaemonTelemetry& m) { views.apply_telemetry(m, now); });
   return n;
 }

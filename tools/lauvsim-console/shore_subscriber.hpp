@@ -52,7 +52,6 @@ class ShoreSubscriber {
   dds::Reader<lauv_msg_DaemonTelemetry> telemetry_;
   std::map<std::string, std::unique_ptr<VehicleReaders>> readers_;
   std::set<std::string> refused_;
-  std::set<std::string> second_writer_reported_;  // topics
 };
 
 }  // namespace lauv::console

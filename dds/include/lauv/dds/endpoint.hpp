@@ -163,6 +163,14 @@ class Reader {
   /// writer (0: none; describe it with dds::describe_matched_writer).
   std::uint64_t foreign_samples() const noexcept { return foreign_; }
   dds_instance_handle_t foreign_writer() const noexcept { return foreign_writer_; }
+  /// The first foreign writer, the first time it is asked for; 0 afterwards
+  /// and while there is none: what a program says once.
+  dds_instance_handle_t unreported_foreign_writer() noexcept {
+    if (foreign_reported_ || foreign_writer_ == 0)
+      return 0;
+    foreign_reported_ = true;
+    return foreign_writer_;
+  }
   /// Writers currently matched.
   std::uint32_t matched() const noexcept {
     dds_subscription_matched_status_t s{};
@@ -202,7 +210,7 @@ class Reader {
   Entity topic_;
   Entity reader_;
   std::string name_;
-  bool follow_first_ = false;
+  bool follow_first_ = false, foreign_reported_ = false;
   dds_instance_handle_t followed_ = 0, foreign_writer_ = 0;
   std::uint64_t foreign_ = 0;
 };
