@@ -155,11 +155,13 @@ CLI::Validator security_directory(const std::string& option) {
       "", "identity directory");
 }
 
-CLI::Option* add_security_option(CLI::App& app, std::string& directory) {
+CLI::Option* add_security_option(CLI::App& app, dds::SecurityFiles& files) {
   return app
-      .add_option("--security", directory,
-                  "DDS Security: this process's identity directory (scripts/lauvsim-pki issue; "
-                  "docs/security.md); none: off")
+      .add_option_function<std::string>(
+          "--security",
+          [&files](const std::string& directory) { files = dds::security_files_in(directory); },
+          "DDS Security: this process's identity directory (scripts/lauvsim-pki issue; "
+          "docs/security.md); none: off")
       ->type_name("DIR")
       ->check(security_directory("--security"));
 }

@@ -71,8 +71,8 @@ DaemonConfig load_configuration(const DaemonOptions& o, Scenario& scenario) {
     c.dds.domain = *o.domain;
     origin.override_key("dds.domain", "--domain");
   }
-  if (!o.security.empty()) {
-    c.dds.security = dds::security_files_in(o.security);
+  if (o.security.enabled()) {
+    c.dds.security = o.security;
     origin.override_key("dds.security", "--security");
   }
   if (o.allow_other_publishers) {

@@ -31,8 +31,7 @@ int main(int argc, char** argv) {
   auto* domain = app.add_option(
       "--domain", o.domain.emplace(),
       "DDS domain id (0.." + std::to_string(lauv::dds::kMaxDomainId) + "), overrides the file");
-  std::string security;
-  cli::add_security_option(app, security);
+  cli::add_security_option(app, o.security);
   app.add_flag("--allow-other-publishers", o.allow_other_publishers,
                "Run even if another simulator writes this daemon's topics on the domain");
   std::string record;
@@ -54,7 +53,6 @@ int main(int argc, char** argv) {
     o.seed.reset();
   if (domain->count() == 0)
     o.domain.reset();
-  o.security = security;
   o.record = record;
   if (!scenario.empty())
     o.scenario = scenario;

@@ -41,12 +41,12 @@ int main(int argc, char** argv) {
                        "69 DDS unavailable, 73 cannot create an output file, 78 invalid mission, "
                        "controller or vehicle file");
   NodeOptions o;
-  std::string mission, profile, controller, vehicle_file, summary, security;
+  std::string mission, profile, controller, vehicle_file, summary;
   app.add_option("--domain", o.domain.domain_id, "DDS domain id")->check(cli::domain_id());
   app.add_option("--dds-profile", profile,
                  "Cyclone DDS XML profile (default: the built-in loopback profile)")
       ->check(cli::input_file("--dds-profile"));
-  cli::add_security_option(app, security);
+  cli::add_security_option(app, o.domain.security);
   app.add_option("--vehicle", o.vehicle, "Vehicle name (topic prefix)")->check(cli::vehicle_name());
   app.add_option("--mission", mission, "Mission file (YAML)")
       ->required()
@@ -72,8 +72,6 @@ int main(int argc, char** argv) {
   if (const std::optional<int> code = cli::parse(app, argc, argv))
     return *code;
   o.domain.profile = profile;
-  if (!security.empty())
-    o.domain.security = lauv::dds::security_files_in(security);
   o.json_summary = summary;
   try {
     o.mission = load_mission(mission);

@@ -35,7 +35,7 @@ struct Options {
   std::string config;
   std::optional<std::uint32_t> vehicle_domain, shore_domain;
   std::optional<std::string> vehicle_profile, shore_profile, vehicle;
-  std::string security;  // DDS Security identity directory, both sides; empty: the file's
+  lauv::dds::SecurityFiles security;  // --security DIR's files, both sides; none: the file's
   std::optional<double> budget, report_period;
   std::string json_summary;
   double duration_s = 0;
@@ -106,8 +106,8 @@ int run(const Options& o) {
   replace(c.shore_side.domain_id, o.shore_domain, "shore_side.domain", "--shore-domain");
   replace(c.vehicle_side.profile, o.vehicle_profile, "vehicle_side.profile", "--vehicle-profile");
   replace(c.shore_side.profile, o.shore_profile, "shore_side.profile", "--shore-profile");
-  if (!o.security.empty()) {
-    c.vehicle_side.security = c.shore_side.security = lauv::dds::security_files_in(o.security);
+  if (o.security.enabled()) {
+    c.vehicle_side.security = c.shore_side.security = o.security;
     origin.override_key("vehicle_side.security", "--security");
     origin.override_key("shore_side.security", "--security");
   }

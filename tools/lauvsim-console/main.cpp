@@ -43,7 +43,7 @@ constexpr auto kPoll = std::chrono::milliseconds(50);
 struct Options {
   std::uint32_t domain = kShoreDomain;
   std::string profile;
-  std::string security;  // DDS Security identity directory; empty: off
+  lauv::dds::SecurityFiles security;  // --security DIR's files; none: off
   std::vector<std::string> vehicles;
   bool lines = false;
   std::string abort_vehicle;
@@ -245,8 +245,7 @@ int main(int argc, char** argv) {
     lauv::dds::DomainConfig domain;
     domain.domain_id = o.domain;
     domain.profile = o.profile;
-    if (!o.security.empty())
-      domain.security = lauv::dds::security_files_in(o.security);
+    domain.security = o.security;
     ShoreSubscriber sub(domain);
     ViewSet views;
     for (const std::string& v : o.vehicles)

@@ -33,7 +33,7 @@ constexpr auto kPoll = std::chrono::milliseconds(5);
 struct Options {
   std::uint32_t domain = lauv::dds::kDefaultDomain;
   std::string profile;
-  std::string security;  // DDS Security identity directory; empty: off
+  lauv::dds::SecurityFiles security;  // --security DIR's files; none: off
   std::string vehicle_file;
   lauv::foxglove::ServerOptions server;
   double duration_s = 0;
@@ -103,8 +103,7 @@ int main(int argc, char** argv) {
     lauv::dds::DomainConfig domain;
     domain.domain_id = o.domain;
     domain.profile = o.profile;
-    if (!o.security.empty())
-      domain.security = lauv::dds::security_files_in(o.security);
+    domain.security = o.security;
     foxglove::DdsChannels channels(domain, vehicle, server);
     // One line a script can wait for (with --port 0, the port it got).
     std::printf("lauvsim-foxglove: serving ws://%s:%u (foxglove.websocket.v1), DDS domain %u\n",

@@ -36,7 +36,7 @@ struct FaultArgs {
   int clear = -1;
   std::uint32_t domain = dds::kDefaultDomain;
   std::string profile;
-  std::string security;  // DDS Security identity directory; empty: off
+  dds::SecurityFiles security;  // --security DIR's files; none: off
   double timeout = 10.0;
 };
 
@@ -91,8 +91,7 @@ void run_fault(const FaultArgs& a) {
   dds::DomainConfig domain;
   domain.domain_id = a.domain;
   domain.profile = a.profile;
-  if (!a.security.empty())
-    domain.security = dds::security_files_in(a.security);
+  domain.security = a.security;
   dds::Participant participant(domain);
   dds::Writer<lauv_msg_FaultCommand> writer(participant, drivers::topic::kFault,
                                             dds::StreamKind::kProtocol);

@@ -12,6 +12,10 @@
 
 #include "lauv/cli/exit_code.hpp"
 
+namespace lauv::dds {
+struct SecurityFiles;  // lauv/dds/security.hpp
+}
+
 namespace lauv::cli {
 
 /// Applies the conventions to a program's application: defaults shown in
@@ -49,9 +53,10 @@ CLI::Validator input_file(const std::string& option, EmptyValue empty = EmptyVal
 /// with kExitNoInput, naming `option` and what is missing.
 CLI::Validator security_directory(const std::string& option);
 
-/// The option every DDS program has for DDS Security: `--security DIR`, into
-/// `directory` (empty: security off).
-CLI::Option* add_security_option(CLI::App& app, std::string& directory);
+/// The option every DDS program has for DDS Security: `--security DIR`, the
+/// six files of that identity directory into `files` (dds::security_files_in;
+/// not given: `files` stays as it is, off unless a file named some).
+CLI::Option* add_security_option(CLI::App& app, dds::SecurityFiles& files);
 
 /// An output file that can be created (it is, empty, if it did not exist);
 /// otherwise parse() exits with kExitCantCreate, naming `option` and the file.

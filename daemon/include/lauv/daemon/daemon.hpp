@@ -36,8 +36,8 @@ using cli::kExitConfig;
 using cli::kExitFailed;
 using cli::kExitNoInput;
 using cli::kExitOk;
-using cli::kExitUnavailable;
 using cli::kExitTempFail;
+using cli::kExitUnavailable;
 using cli::kExitUsage;
 
 /// Command-line overrides of the configuration file.
@@ -49,7 +49,7 @@ struct DaemonOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::filesystem::path> scenario;
   std::optional<std::uint32_t> domain;  // DDS domain id
-  std::filesystem::path security;       // DDS Security identity directory; empty: the file's
+  dds::SecurityFiles security;          // --security DIR's files; none: the file's
   bool allow_other_publishers = false;  // run even with another simulator on the domain
   std::filesystem::path record;         // MCAP recording; empty: none
   std::filesystem::path trace;          // empty: none
