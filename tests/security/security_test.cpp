@@ -130,6 +130,23 @@ class DdsSecurity : public ::testing::Test {
       ASSERT_EQ(s.command, 0.0) << "the thruster moved at sim time " << s.header.sim_time_ns;
   }
 
+  /// A participant with `identity` commands the thruster for 4 s: the daemon,
+  /// which checks a remote writer's permissions itself, never matches it.
+  void expect_the_daemon_refuses(int domain, const std::string& identity) {
+    auto daemon = start_daemon(domain);
+    ASSERT_TRUE(daemon->wait_for_log("ready:", 30s)) << daemon->err();
+    dds::Participant other(secured(domain, identity));
+    Collector<lauv_msg_ThrusterState> state(other, "lauv_1/thruster/state");
+    dds::Writer<lauv_msg_ThrusterCommand> cmd(other, "lauv_1/thruster/command",
+                                              dds::StreamKind::kCommand);
+    command_thrust(cmd, 4s);
+    EXPECT_EQ(cmd.matched(), 0u);
+    EXPECT_EQ(state.size(), 0u);
+    stop_and_expect_exit_0(*daemon);
+    EXPECT_EQ(daemon_summary()["dds"]["commands_accepted"], 0);
+    EXPECT_EQ(daemon_summary()["vehicles"][0]["rpm"].get<double>(), 0.0);
+  }
+
   static TestDir* pki_;
   TestDir dir_;
 };
@@ -230,22 +247,9 @@ TEST_F(DdsSecurity, AnIdentityWithoutTheCommandGrantReadsTheSensorsButCannotWrit
   EXPECT_EQ(daemon_summary()["dds"]["commands_accepted"], 0);
 }
 
-// The daemon checks a remote writer's permissions itself: a participant whose
-// own (rogue) permissions CA signed it a command grant is refused by the daemon.
+// A participant whose own (rogue) permissions CA signed it a command grant.
 TEST_F(DdsSecurity, PermissionsSignedByAnotherCaMoveNothing) {
-  constexpr int kDomain = 204;
-  auto daemon = start_daemon(kDomain);
-  ASSERT_TRUE(daemon->wait_for_log("ready:", 30s)) << daemon->err();
-  dds::Participant intruder(secured(kDomain, "intruder"));
-  Collector<lauv_msg_ThrusterState> state(intruder, "lauv_1/thruster/state");
-  dds::Writer<lauv_msg_ThrusterCommand> cmd(intruder, "lauv_1/thruster/command",
-                                            dds::StreamKind::kCommand);
-  command_thrust(cmd, 4s);
-  EXPECT_EQ(cmd.matched(), 0u);
-  EXPECT_EQ(state.size(), 0u);
-  stop_and_expect_exit_0(*daemon);
-  EXPECT_EQ(daemon_summary()["dds"]["commands_accepted"], 0);
-  EXPECT_EQ(daemon_summary()["vehicles"][0]["rpm"].get<double>(), 0.0);
+  expect_the_daemon_refuses(204, "intruder");
 }
 
 // CVE-2023-24011 does not open the daemon: permissions its holder signed
@@ -253,18 +257,7 @@ TEST_F(DdsSecurity, PermissionsSignedByAnotherCaMoveNothing) {
 // when the permissions CA is the identity CA) do not chain to the daemon's
 // permissions CA, which signs documents and never certificates.
 TEST_F(DdsSecurity, PermissionsItsHolderSignedMoveNothing) {
-  constexpr int kDomain = 208;
-  auto daemon = start_daemon(kDomain);
-  ASSERT_TRUE(daemon->wait_for_log("ready:", 30s)) << daemon->err();
-  dds::Participant self_signer(secured(kDomain, "self-signer"));
-  Collector<lauv_msg_ThrusterState> state(self_signer, "lauv_1/thruster/state");
-  dds::Writer<lauv_msg_ThrusterCommand> cmd(self_signer, "lauv_1/thruster/command",
-                                            dds::StreamKind::kCommand);
-  command_thrust(cmd, 4s);
-  EXPECT_EQ(cmd.matched(), 0u);
-  EXPECT_EQ(state.size(), 0u);
-  stop_and_expect_exit_0(*daemon);
-  EXPECT_EQ(daemon_summary()["dds"]["commands_accepted"], 0);
+  expect_the_daemon_refuses(208, "self-signer");
 }
 
 // The controller identity flies the default mission in lock-step, and the
