@@ -52,7 +52,8 @@ TEST(CatalogueDocs, EveryDevicesFaultFieldsAreTheRowOfFaultsMd) {
   drivers::for_each_type(drivers::Devices{}, [&]<class D>(std::type_identity<D>) {
     // "| `depth` | `depth` m, `pressure` Pa |": each field, its length, its unit.
     std::string row = std::string("| `") + D::name + "` | ";
-    const drivers::FaultTargets& t = drivers::fault_targets(drivers::stream_id<typename D::Message>);
+    const drivers::FaultTargets& t =
+        drivers::fault_targets(drivers::stream_id<typename D::Message>);
     for (std::size_t i = 0; i < t.fields.size(); ++i) {
       const drivers::FaultField& f = t.fields[i];
       row += (i ? ", `" : "`") + std::string(f.name) +

@@ -161,8 +161,8 @@ TEST(FoxgloveLive, EveryTopicOfEveryVehicleIsAdvertisedAndDecodesWithItsSchema) 
   // Two daemons write two sim clocks on one domain: the second one must be
   // told that this is meant (docs/topics.md, "One simulator per domain").
   std::this_thread::sleep_for(4s);
-  auto second = start_daemon(dir, kDomain, "lauvsimd_2", "lauv_2", 1.0, 10,
-                             {"--allow-other-publishers"});
+  auto second =
+      start_daemon(dir, kDomain, "lauvsimd_2", "lauv_2", 1.0, 10, {"--allow-other-publishers"});
   const json c = summary_of(*client);
   ASSERT_TRUE(c.is_object()) << client->out();
 
