@@ -31,8 +31,11 @@ environment:
     mean_ned: [0.0, 0.0, 0.0]  # constant current, NED, m/s
     sigma: 0.0                 # Gauss-Markov variation per axis, m/s (0: constant)
     time_constant: 300.0       # s
-  seabed_depth: 40.0           # m below the surface (.inf: none); a solid bottom only with
-                               # world.seabed_collision: true (the DVL and altimeter drivers will range to it)
+  seabed_depth: 40.0           # m below the NED origin (.inf: none); a solid bottom only with
+                               # world.seabed_collision: true (the DVL and echo sounder range to it anyway)
+  # seabed_slope: [0.0, 0.0]   # m of depth gained per m north, east (0, 0: flat)
+  # obstacles:                 # spheres the echo sounder sees (the vehicle does not collide with them)
+  #   - {center_ned: [60.0, 0.0, 5.0], radius: 2.0}
   # water_column:              # temperature and salinity against depth, for the CTD; linear
   #   - {depth: 0.0, temperature: 18.0, salinity: 35.70}   # between the points, constant beyond.
   #   - {depth: 10.0, temperature: 17.8, salinity: 35.70}  # The default (these points): a 10 m

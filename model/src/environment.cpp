@@ -1,6 +1,8 @@
 #include "lauv/model/environment.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lauv::model {
 
@@ -33,6 +35,32 @@ WaterPoint Environment::water_at(double depth) const noexcept {
     }
   }
   return {depth, p.back().temperature, p.back().salinity};
+}
+
+double Environment::echo_range(const Vector3& o, const Vector3& d) const noexcept {
+  double best = std::numeric_limits<double>::infinity();
+  if (has_seabed()) {
+    // f(p) = seabed depth under p − p.z: positive in the water, 0 on the seabed.
+    const double f0 = altitude(o);
+    const double closing =
+        d.z() - params_.seabed_slope[0] * d.x() - params_.seabed_slope[1] * d.y();
+    if (!(f0 > 0.0))
+      return 0.0;
+    if (closing > 0.0)
+      best = f0 / closing;
+  }
+  for (const Obstacle& ob : params_.obstacles) {
+    // |o + t d − c|² = r²: t² + 2 b t + q = 0 with b = d·(o − c), q = |o − c|² − r².
+    const Vector3 oc = o - ob.center_ned;
+    const double b = d.dot(oc);
+    const double q = oc.squaredNorm() - ob.radius * ob.radius;
+    if (q <= 0.0)
+      return 0.0;
+    const double disc = b * b - q;
+    if (b < 0.0 && disc >= 0.0)
+      best = std::min(best, -b - std::sqrt(disc));
+  }
+  return best;
 }
 
 std::string water_column_problem(const WaterColumnParams& w, std::size_t i) {

@@ -77,8 +77,12 @@ struct World::Ode {
       space = dSimpleSpaceCreate(nullptr);  // fixed pair order: deterministic
       contacts = dJointGroupCreate(0);
       if (c.seabed_collision && std::isfinite(c.environment.seabed_depth)) {
-        // Plane n·p = d with n pointing up (−z in NED): solid below the seabed.
-        seabed = dCreatePlane(space, 0, 0, -1, -c.environment.seabed_depth);
+        // Plane n·p = d with n pointing up out of the seabed (−z in NED when
+        // flat): z = D + s_n x + s_e y, i.e. (s_n, s_e, −1)·p = −D, normalised.
+        const auto& e = c.environment;
+        const double sn = e.seabed_slope[0], se = e.seabed_slope[1];
+        const double k = 1.0 / std::sqrt(sn * sn + se * se + 1.0);
+        seabed = dCreatePlane(space, sn * k, se * k, -k, -e.seabed_depth * k);
       }
     }
   }

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace lauv::model {
 namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(OceanCurrent, ConstantWithoutVariation) {
   CurrentParams p;
@@ -58,7 +60,53 @@ TEST(Environment, SurfaceSeabedAndAltitude) {
   Environment e(p, 0);
   EXPECT_TRUE(e.has_seabed());
   EXPECT_EQ(Environment::surface_depth(), 0.0);
-  EXPECT_DOUBLE_EQ(e.altitude(12.5), 17.5);
+  EXPECT_DOUBLE_EQ(e.altitude(Vector3(40.0, -7.0, 12.5)), 17.5);  // flat: the same everywhere
+}
+
+TEST(Environment, ASlopingSeabedDeepensAlongItsGradient) {
+  EnvironmentParams p;
+  p.seabed_depth = 20.0;
+  p.seabed_slope = {0.1, -0.05};  // 1 m deeper per 10 m north, 0.5 m shallower per 10 m east
+  const Environment e(p, 0);
+  EXPECT_DOUBLE_EQ(e.seabed_depth_at(Vector3(0, 0, 0)), 20.0);
+  EXPECT_DOUBLE_EQ(e.seabed_depth_at(Vector3(50.0, 20.0, 3.0)), 20.0 + 5.0 - 1.0);
+  EXPECT_DOUBLE_EQ(e.altitude(Vector3(50.0, 20.0, 4.0)), 20.0);
+}
+
+TEST(Environment, EchoRangeToAFlatSeabedIsTheSlantRange) {
+  EnvironmentParams p;
+  p.seabed_depth = 30.0;
+  const Environment e(p, 0);
+  EXPECT_DOUBLE_EQ(e.echo_range(Vector3(5, 5, 10), Vector3::UnitZ()), 20.0);
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  EXPECT_NEAR(e.echo_range(Vector3(0, 0, 10), Vector3(s, 0, c)), 20.0 / c, 1e-12);
+  EXPECT_EQ(e.echo_range(Vector3(0, 0, 10), Vector3::UnitX()), kInf);   // parallel to it
+  EXPECT_EQ(e.echo_range(Vector3(0, 0, 10), -Vector3::UnitZ()), kInf);  // away from it
+  EXPECT_EQ(e.echo_range(Vector3(0, 0, 31), Vector3::UnitX()), 0.0);    // below it
+  EXPECT_EQ(Environment(EnvironmentParams{}, 0).echo_range(Vector3::Zero(), Vector3::UnitZ()),
+            kInf);  // no seabed
+}
+
+TEST(Environment, EchoRangeAheadUpASlope) {
+  // The seabed rises northwards at 1 in 10 from 30 m: looking north
+  // horizontally from 10 m deep it is met where 30 − 0.1 x = 10, x = 200 m.
+  EnvironmentParams p;
+  p.seabed_depth = 30.0;
+  p.seabed_slope = {-0.1, 0.0};
+  const Environment e(p, 0);
+  EXPECT_NEAR(e.echo_range(Vector3(0, 0, 10), Vector3::UnitX()), 200.0, 1e-9);
+  EXPECT_EQ(e.echo_range(Vector3(0, 0, 10), -Vector3::UnitX()), kInf);  // downhill
+}
+
+TEST(Environment, EchoRangeToTheNearestObstacle) {
+  EnvironmentParams p;
+  p.obstacles = {{Vector3(50, 0, 5), 2.0}, {Vector3(20, 0.5, 5), 1.0}, {Vector3(10, 10, 5), 3.0}};
+  const Environment e(p, 0);
+  // Along +x at y = 0, z = 5: the second sphere's near side, at x = 20 − √(1 − 0.25).
+  EXPECT_NEAR(e.echo_range(Vector3(0, 0, 5), Vector3::UnitX()), 20.0 - std::sqrt(0.75), 1e-12);
+  EXPECT_NEAR(e.echo_range(Vector3(30, 0, 5), Vector3::UnitX()), 18.0, 1e-12);  // past it
+  EXPECT_EQ(e.echo_range(Vector3(60, 0, 5), Vector3::UnitX()), kInf);           // all behind
+  EXPECT_EQ(e.echo_range(Vector3(10, 11, 5), Vector3::UnitX()), 0.0);           // inside one
 }
 
 TEST(WaterColumn, LinearBetweenThePointsAndConstantBeyond) {

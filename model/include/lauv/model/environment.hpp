@@ -1,9 +1,12 @@
 // The water the vehicles move in: the ocean current (constant plus an
 // optional seeded first-order Gauss–Markov variation), the surface at z = 0,
-// a flat seabed at a configured depth, and the water column: temperature and
-// salinity against depth (what an oceanographic sensor measures).
+// a seabed plane (a depth at the origin and a slope), obstacles in the water
+// (what a forward-looking echo sounder ranges to), and the water column:
+// temperature and salinity against depth (what an oceanographic sensor
+// measures).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -44,10 +47,24 @@ struct WaterColumnParams {
                                  {100.0, 13.0, 35.85}};
 };
 
+/// A sphere in the water (a rock, a moored instrument, a pier's pile seen
+/// from afar): something an echo sounder's beam can hit. The vehicle does not
+/// collide with it.
+struct Obstacle {
+  Vector3 center_ned = Vector3::Zero();  // m
+  double radius = 1.0;                   // m
+};
+
 struct EnvironmentParams {
   CurrentParams current;
-  /// Depth of the flat seabed (m, positive down); infinity means none.
+  /// Depth of the seabed below the NED origin (m, positive down); infinity
+  /// means none.
   double seabed_depth = std::numeric_limits<double>::infinity();
+  /// The seabed's slope: metres of depth gained per metre north and per
+  /// metre east (0, 0: flat). The seabed is the plane
+  /// z = seabed_depth + slope_n·north + slope_e·east.
+  std::array<double, 2> seabed_slope{0.0, 0.0};
+  std::vector<Obstacle> obstacles;
   WaterColumnParams water_column;
 };
 
@@ -81,13 +98,25 @@ void serialize(A& a, WaterPoint& w) {
 }
 
 template <class A>
+void serialize(A& a, Obstacle& o) {
+  a.field("center_ned", o.center_ned, {.unit = "m", .required = true, .doc = "NED"});
+  a.field("radius", o.radius, {.unit = "m", .range = above(0), .required = true});
+}
+
+template <class A>
 void serialize(A& a, EnvironmentParams& e) {
   a.section("current", e.current);
   a.field("seabed_depth", e.seabed_depth,
           {.unit = "m",
            .range = above(0),
            .infinity = true,
-           .doc = "flat seabed below the surface (.inf: none)"});
+           .doc = "seabed below the NED origin (.inf: none)"});
+  a.field("seabed_slope", e.seabed_slope,
+          {.unit = "m/m",
+           .range = between(-10, 10),
+           .doc = "depth gained per metre north, east (0, 0: flat)"});
+  a.sections("obstacles", e.obstacles,
+             {.doc = "spheres in the water that echo sounders range to (no collision)"});
   a.sections(
       "water_column", e.water_column.points,
       {.min_items = 1, .doc = "temperature and salinity against depth, linear between the points"});
@@ -122,10 +151,23 @@ class Environment {
   Vector3 current_ned() const { return current_.velocity_ned(); }
   /// Depth of the water surface: the NED origin plane.
   static constexpr double surface_depth() { return 0.0; }
+  /// Depth of the seabed below the NED origin (see seabed_depth_at).
   double seabed_depth() const { return params_.seabed_depth; }
   bool has_seabed() const { return params_.seabed_depth < std::numeric_limits<double>::infinity(); }
-  /// Height above the seabed of a point at `depth` (infinity without seabed).
-  double altitude(double depth) const { return params_.seabed_depth - depth; }
+  /// Depth of the seabed below the point `p_ned` (infinity without seabed).
+  double seabed_depth_at(const Vector3& p_ned) const noexcept {
+    return params_.seabed_depth + params_.seabed_slope[0] * p_ned.x() +
+           params_.seabed_slope[1] * p_ned.y();
+  }
+  /// Vertical height of `p_ned` above the seabed (infinity without seabed).
+  double altitude(const Vector3& p_ned) const noexcept {
+    return seabed_depth_at(p_ned) - p_ned.z();
+  }
+  /// Distance from `origin_ned` along the unit vector `direction_ned` to the
+  /// first thing that returns an echo, the seabed or an obstacle; infinity
+  /// if the ray meets neither, 0 if the origin is inside one. The surface is
+  /// not a reflector here (its echo is clutter a sounder's filter rejects).
+  double echo_range(const Vector3& origin_ned, const Vector3& direction_ned) const noexcept;
   /// The water column at `depth` (m): temperature (°C) and salinity. No allocation.
   WaterPoint water_at(double depth) const noexcept;
 
