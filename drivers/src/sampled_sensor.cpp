@@ -31,17 +31,28 @@ int SampledSensor::sample(const SensorContext& ctx, SampleSink& sink) noexcept {
   observe(ctx);
   if (!timing_.due(ctx.tick))
     return 0;
-  OutgoingSample out;  // payload zeroed
-  out.stream = stream_;
-  out.vehicle = ctx.vehicle;
-  const std::int64_t ready_ns = measure_sample(ctx, out);
-  const TimingModel::Release r = timing_.draw_release(ready_ns, timing_random_);
-  if (r.dropped) {
-    ++dropped_;
-    return 0;
+  // The timing draw comes first and always, so that the timing stream does
+  // not depend on how many messages the vehicle's path makes.
+  const TimingModel::Draw d = timing_.draw(timing_random_);
+  int refused = 0;
+  bool placed = false;
+  std::int64_t release_ns = 0;
+  for (std::size_t i = 0, n = messages_per_sample(); i < n; ++i) {
+    OutgoingSample out;  // payload zeroed
+    out.stream = stream_;
+    out.vehicle = ctx.vehicle;
+    const std::int64_t ready_ns = measure_sample(ctx, i, out);
+    if (ready_ns == kNoMessage || d.dropped)
+      continue;
+    if (!placed) {
+      release_ns = timing_.place(ready_ns, d.latency_s);
+      placed = true;
+    }
+    out.release_ns = release_ns;
+    refused += sink.push(out) ? 0 : 1;
   }
-  out.release_ns = r.release_ns;
-  return sink.push(out) ? 0 : 1;
+  dropped_ += d.dropped ? 1 : 0;
+  return refused;
 }
 
 }  // namespace lauv::drivers

@@ -175,16 +175,25 @@ double TimingModel::draw_latency_s(model::RandomStream& random) noexcept {
   return base;
 }
 
-TimingModel::Release TimingModel::draw_release(std::int64_t sample_time_ns,
-                                               model::RandomStream& random) noexcept {
+TimingModel::Draw TimingModel::draw(model::RandomStream& random) noexcept {
   const bool dropped = random.uniform() < profile_.dropout;
   const double latency = draw_latency_s(random);
-  if (dropped)
-    return {true, 0};
+  return {dropped, latency};
+}
+
+std::int64_t TimingModel::place(std::int64_t sample_time_ns, double latency_s) noexcept {
   const std::int64_t release =
-      std::max<std::int64_t>(sample_time_ns + std::llround(latency * 1e9), last_release_ns_);
+      std::max<std::int64_t>(sample_time_ns + std::llround(latency_s * 1e9), last_release_ns_);
   last_release_ns_ = release;
-  return {false, release};
+  return release;
+}
+
+TimingModel::Release TimingModel::draw_release(std::int64_t sample_time_ns,
+                                               model::RandomStream& random) noexcept {
+  const Draw d = draw(random);
+  if (d.dropped)
+    return {true, 0};
+  return {false, place(sample_time_ns, d.latency_s)};
 }
 
 }  // namespace lauv::drivers

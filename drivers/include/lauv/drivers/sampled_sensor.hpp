@@ -10,6 +10,7 @@
 // changing a latency profile changes no measurement.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -44,8 +45,13 @@ class SampledSensor : public SensorDriver {
   std::string_view topic() const noexcept override { return topic_; }
   StreamId stream() const noexcept override { return stream_; }
   double rate_hz() const noexcept override { return timing_.rate_hz(); }
-  /// observe(), then, when due: measure, draw the release, push.
+  /// observe(), then, when due: draw the release, measure each message of
+  /// the sample, push those kept.
   int sample(const SensorContext& ctx, SampleSink& sink) noexcept final;
+
+  /// What measure_sample returns for a message the device does not send
+  /// (an echo sounder at the surface, a transponder that did not reply).
+  static constexpr std::int64_t kNoMessage = INT64_MIN;
 
   const TimingModel& timing() const noexcept { return timing_; }
   /// Samples lost by the dropout model so far.
@@ -59,9 +65,15 @@ class SampledSensor : public SensorDriver {
   /// Called every tick before the schedule is checked (e.g. the GPS counts
   /// the time since the antenna surfaced).
   virtual void observe(const SensorContext& /*ctx*/) noexcept {}
-  /// Fills out's message (header included) for the sample due at ctx's tick
-  /// and returns the sim time at which the device has it. The payload is zeroed.
-  virtual std::int64_t measure_sample(const SensorContext& ctx, OutgoingSample& out) noexcept = 0;
+  /// Messages one sample makes: 1, or one per transponder for the LBL's
+  /// report. They leave the device together, as one line on its link (one
+  /// latency draw, one dropout decision), so they must share their ready time.
+  virtual std::size_t messages_per_sample() const noexcept { return 1; }
+  /// Fills out's message `index` (header included) for the sample due at
+  /// ctx's tick and returns the sim time at which the device has it, or
+  /// kNoMessage. The payload is zeroed.
+  virtual std::int64_t measure_sample(const SensorContext& ctx, std::size_t index,
+                                      OutgoingSample& out) noexcept = 0;
 
   /// Time between two samples, s (the bias walk's integration step).
   double interval_s() const noexcept { return static_cast<double>(timing_.period_ns()) * 1e-9; }
@@ -83,12 +95,20 @@ class SensorOf : public SampledSensor {
   using SampledSensor::SampledSensor;
   /// Fills `m` (zeroed; header included) for the sample due at ctx's tick and
   /// returns the sim time at which the device has it (normally ctx.sim_time_ns;
-  /// later for an acoustic reply).
-  virtual std::int64_t measure(const SensorContext& ctx, M& m) noexcept = 0;
+  /// later for an acoustic report), or kNoMessage. A device that makes several
+  /// messages per sample overrides measure_message instead.
+  virtual std::int64_t measure(const SensorContext& /*ctx*/, M& /*m*/) noexcept {
+    return kNoMessage;
+  }
+  virtual std::int64_t measure_message(const SensorContext& ctx, std::size_t /*index*/,
+                                       M& m) noexcept {
+    return measure(ctx, m);
+  }
 
  private:
-  std::int64_t measure_sample(const SensorContext& ctx, OutgoingSample& out) noexcept final {
-    return measure(ctx, out.as<M>());
+  std::int64_t measure_sample(const SensorContext& ctx, std::size_t index,
+                              OutgoingSample& out) noexcept final {
+    return measure_message(ctx, index, out.as<M>());
   }
 };
 

@@ -208,6 +208,15 @@ class TimingModel {
   /// it leaves the device. Draws one uniform (dropout) and the latency,
   /// whether or not the sample is dropped.
   Release draw_release(std::int64_t sample_time_ns, model::RandomStream& random) noexcept;
+  /// The same in two halves, for a sample whose time is known only after the
+  /// draw (or that makes no message): draw() takes the random numbers,
+  /// place() the release of a kept one, in order behind the previous release.
+  struct Draw {
+    bool dropped = false;
+    double latency_s = 0.0;
+  };
+  Draw draw(model::RandomStream& random) noexcept;
+  std::int64_t place(std::int64_t sample_time_ns, double latency_s) noexcept;
   /// One latency draw, s (≥ 0): constant part plus jitter.
   double draw_latency_s(model::RandomStream& random) noexcept;
 
