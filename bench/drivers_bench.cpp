@@ -96,8 +96,11 @@ void BM_OneSample(benchmark::State& st, StreamId which) {
     case stream_id<lauv_msg_Dvl>:
       p.sensor<devices::Dvl>() = every_tick(*s.sensor<devices::Dvl>());
       break;
+    case stream_id<lauv_msg_EchoSounder>:
+      p.sensor<devices::EchoSounder>() = every_tick(*s.sensor<devices::EchoSounder>());
+      break;
     default:
-      p.sensor<devices::Altimeter>() = every_tick(*s.sensor<devices::Altimeter>());
+      p.sensor<devices::Ctd>() = every_tick(*s.sensor<devices::Ctd>());
       break;
   }
   VehicleSensors sensors(p, 0, "lauv_1", GeodeticOrigin{41.185, -8.706, 0.0}, 1,
@@ -115,7 +118,8 @@ BENCHMARK_CAPTURE(BM_OneSample, depth, stream_id<lauv_msg_DepthSensor>);
 BENCHMARK_CAPTURE(BM_OneSample, gps, stream_id<lauv_msg_Gps>);
 BENCHMARK_CAPTURE(BM_OneSample, lbl, stream_id<lauv_msg_LblRange>);
 BENCHMARK_CAPTURE(BM_OneSample, dvl, stream_id<lauv_msg_Dvl>);
-BENCHMARK_CAPTURE(BM_OneSample, altimeter, stream_id<lauv_msg_Altimeter>);
+BENCHMARK_CAPTURE(BM_OneSample, echo_sounder, stream_id<lauv_msg_EchoSounder>);
+BENCHMARK_CAPTURE(BM_OneSample, ctd, stream_id<lauv_msg_Ctd>);
 
 }  // namespace
 }  // namespace lauv::drivers

@@ -14,6 +14,7 @@ add_library(lauv_drivers
   src/lbl_driver.cpp
   src/dvl_driver.cpp
   src/altimeter_driver.cpp
+  src/echo_sounder_driver.cpp
   src/ctd_driver.cpp
   src/device_catalogue.cpp
   src/device_profile.cpp

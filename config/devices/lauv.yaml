@@ -62,9 +62,8 @@ imu:                          # MicroStrain 3DM-GX3-25 AHRS (DUNE's LAUV hardwar
     white_sigma: 0.0017       # 0.1 deg
     bias_sigma: 0.0122        # 0.7 deg: about the +-0.8 deg heading accuracy together
     bias_walk_sigma: 0.0001   # magnetic disturbances drift it slowly
-  heading:                    # compass heading, rad (its own error)
-    white_sigma: 0.0035       # 0.2 deg
-    bias_sigma: 0.0140        # 0.8 deg
+  # heading: no error of its own: DUNE's GX3 driver reports the AHRS yaw as the heading
+  # (psi_magnetic = psi), so the heading carries the yaw's error above
 
 depth:                        # Keller Series 33X class pressure transducer, 0-20 bar abs
   timing:
@@ -83,8 +82,10 @@ depth:                        # Keller Series 33X class pressure transducer, 0-2
     white_sigma: 20.0         # about 2 mm of water
     bias_sigma: 500.0         # 0.025 %FS of 20 bar: about 5 cm of water
     quantisation: 40.0        # 0.002 %FS resolution of 20 bar
-  atmospheric_pressure_pa: 101325.0  # also what the driver subtracts
-  driver_water_density: 0     # what the driver assumes, kg/m^3; 0: the vehicle file's rho
+  atmospheric_pressure_pa: 101325.0  # the true atmosphere (ISA); subtracted until the zeroing
+  driver_water_density: 1025.0  # DUNE Sensors.Keller "Water Density" (a6xx/keller.ini)
+  driver_gravity: 9.80665     # DUNE's Math::c_gravity
+  zero_at_surface_m: 0.15     # DUNE zeroes the Keller at the surface: the CB within the hull diameter
 
 gps:                          # u-blox 6 receiver (EVK-6H, DUNE's LAUV hardware lists), antenna on the tail mast
   timing:
@@ -103,6 +104,9 @@ gps:                          # u-blox 6 receiver (EVK-6H, DUNE's LAUV hardware 
   time_to_first_fix_s: 5.0    # after each surfacing (and at start), s
   satellites: 9               # reported with a fix
   hdop: 0.9                   # reported with a fix
+  vdop: 1.3                   # reported with a fix
+  horizontal_accuracy_m: 0    # hAcc reported with a fix; 0: the horizontal errors' 1 sigma (3.0 m)
+  vertical_accuracy_m: 0      # vAcc reported with a fix; 0: the vertical error's sigma (3.6 m)
   horizontal:                 # north and east error, m
     white_sigma: 0.7
     bias_sigma: 2.0           # with white: sigma 2.1 m per axis, CEP 2.5 m
@@ -112,13 +116,13 @@ gps:                          # u-blox 6 receiver (EVK-6H, DUNE's LAUV hardware 
     bias_sigma: 3.5
     bias_walk_sigma: 0.08
   speed:                      # speed over ground, m/s
-    white_sigma: 0.05         # 0.05 m/s velocity accuracy
+    white_sigma: 0.1          # 0.1 m/s velocity accuracy (u-blox 6)
   course:                     # course over ground, rad
-    white_sigma: 0.0052       # 0.3 deg heading accuracy (meaningless when stopped, as on a real receiver)
+    white_sigma: 0.0087       # 0.5 deg heading accuracy (u-blox 6; meaningless when stopped)
 
-lbl:                          # acoustic modem ranging to LBL transponders
+lbl:                          # WHOI Micro-Modem ranging to LBL transponders (DUNE Sensors.MLBL)
   timing:
-    period_s: 2.0             # ping period: one beacon per ping, in turn
+    period_s: 3.0             # ping period: all beacons at once, reported when the window closes
     phase_ticks: 5
     latency_s: 0.025          # modem to driver after the reply: its $SNTTA line, 23 ms of wire below
     jitter: none
@@ -133,10 +137,12 @@ lbl:                          # acoustic modem ranging to LBL transponders
     - id: 2
       position_ned: [0.0, 100.0, 3.0]
   sound_speed: 1500.0         # m/s
-  turnaround_s: 0.05          # transponder reply delay, s
+  turnaround_s: 0.02          # transponder reply delay, s (DUNE's MLBL turnaround)
   min_depth_m: 0.5            # no reply with the vehicle shallower, m
-  max_range_m: 1000.0         # no reply from farther, m
+  max_range_m: 1485.0         # no reply from farther: the listening window (2 s at 1500 m/s), m
   reply_loss: 0.05            # probability that a reply is lost (multipath, noise)
+  outlier_probability: 0.05   # probability that a reply is an outlier (DUNE simulator's bad ranges)
+  outlier_max_m: 50.0         # an outlier is longer by up to this, m
   range:                      # one-way range, m
     white_sigma: 0.3
     scale_factor: 0.0         # a wrong sound speed would show here (e.g. 0.003 for 5 m/s)
@@ -149,48 +155,53 @@ dvl:                          # LinkQuest NavQuest 600 Micro / Nortek DVL1000 cl
     jitter: normal
     jitter_s: 0.005
     dropout: 0.01             # pings without a valid return
-  min_altitude_m: 0.3         # bottom lock from this altitude, m
+  min_altitude_m: 0.3         # a beam returns from this altitude, m
   max_altitude_m: 110.0       # up to this altitude, m
+  beam_angle_deg: 30.0        # Janus X, each beam 30 deg from the vertical
   velocity:                   # per axis, m/s over ground
     white_sigma: 0.004        # single-ping noise at 5 Hz
     bias_sigma: 0.001         # the "+-1 mm/s" term
     scale_factor: 0.002       # a share of the "1 % of speed" term as a calibration error
-  altitude:                   # m
+  altitude:                   # each beam's range, m (the altitude averages the beams)
     white_sigma: 0.02
     quantisation: 0.01
 
-altimeter:                    # Imagenex 852 class echo sounder, beam along body +z
+echo_sounder:                 # Imagenex 852, looking ahead (DUNE Sensors.Imagenex852, a6xx/imagenex852.ini)
   timing:
-    rate_hz: 5
+    rate_hz: 5                # "Sampling Frequency = 5"
     phase_ticks: 9
-    latency_s: 0.09           # 47 ms of wire below plus the 40 ms echo window of DUNE's 30 m range setting
+    latency_s: 0.09           # 47 ms of wire below plus the 40 ms echo window of the 30 m range setting
     jitter: uniform
     jitter_s: 0.005
-    dropout: 0.01             # pings without an echo
-    link:                     # DUNE: Sensors.Imagenex852, uart at 115200 ([852] manual p. 2)
+    dropout: 0.0              # no echo is not a loss: the device reads its range setting
+    link:                     # DUNE: Sensors.Imagenex852, 115200 baud (c_uart_baud)
       baud: 115200
       mode: poll
       request_bytes: 27       # the switch command
       reply_bytes: 513        # header and 500 data points
-  min_range_m: 0.3            # beam range window, m
-  max_range_m: 50.0
-  altitude:                   # m
+  position_m: [1.0, 0.0, 0.0]       # "Sonar position = 1, 0, 0"
+  orientation_deg: [0.0, 0.0, 0.0]  # "Sonar orientation = 0, 0, 0": ahead
+  beam_width_deg: 10.0        # DUNE's c_beam_width
+  min_range_m: 0.15           # DUNE's c_min_range: a nearer echo is no echo
+  max_range_m: 30.0           # "Range = 30": read when nothing returns
+  min_depth_m: 0.2            # not used at the surface ("Use Device at Surface = false")
+  range:                      # m
     white_sigma: 0.02
-    quantisation: 0.01        # range resolution
+    quantisation: 0.01        # the 852 sends its profile range in cm
 
 ctd:                          # RBR XR-620 CTD (LSTS DUNE: Sensors.XR620CTD, 19200 baud serial), at the CB
   timing:
     rate_hz: 5                # the XR-620 samples at up to 6 Hz (DUNE's own CTD simulator runs at 6 Hz);
                               # 6 Hz is not a whole number of 100 Hz ticks, 5 Hz is
     phase_ticks: 11
-    latency_s: 0.025          # a sample line of about 40 bytes takes 21 ms at 19200 baud, plus conversion
+    latency_s: 0.025          # a 22-byte frame takes 11.5 ms at 19200 baud, plus conversion
     jitter: uniform
     jitter_s: 0.005
     dropout: 0.0
     link:                     # DUNE: Sensors.XR620CTD, 19200 baud (a6xx/xr620ctd.ini)
       baud: 19200
       mode: stream
-      reply_bytes: 40         # one sample line (assumed length)
+      reply_bytes: 22         # one binary frame: 3 sync, "TIM", 15 data bytes, checksum
   conductivity:               # S/m
     white_sigma: 0.0001       # our assumption: a tenth of the accuracy, sample to sample
     bias_sigma: 0.0003        # +-0.003 mS/cm accuracy of RBR's inductive cell (RBR product page)

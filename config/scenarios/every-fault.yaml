@@ -19,7 +19,7 @@ faults:
   - {t: 14, duration: 6, vehicle: lauv_1, kind: spikes, device: dvl, field: velocity, magnitude: 1.5, spike_rate: 0.5}
   - {t: 16, duration: 3, vehicle: lauv_1, kind: dropout, device: ctd}
   - {t: 18, duration: 4, vehicle: lauv_1, kind: delay, device: depth, delay: 0.4}
-  - {t: 20, duration: 4, vehicle: lauv_1, kind: invalid, device: altimeter}
+  - {t: 20, duration: 4, vehicle: lauv_1, kind: invalid, device: echo_sounder}
   - {t: 22, duration: 4, vehicle: lauv_1, kind: no_fix, device: dvl}
   # actuators and hull: what the vehicle can still do
   - {t: 6, duration: 6, vehicle: lauv_1, kind: fin_stuck, fin: 0}

@@ -1,7 +1,6 @@
 #include "lauv/drivers/altimeter_driver.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace lauv::drivers {
 
@@ -11,10 +10,11 @@ AltimeterDriver::AltimeterDriver(const AltimeterProfile& profile, const SensorSe
 }
 
 std::int64_t AltimeterDriver::measure(const SensorContext& ctx, lauv_msg_Altimeter& m) noexcept {
-  const double altitude = ctx.environment->altitude(ctx.state->position.z());
-  // cos φ cos θ: the NED down component of the body z axis (the beam).
-  const double down = ctx.state->attitude.toRotationMatrix()(2, 2);
-  const double beam = down > 0.0 ? altitude / down : std::numeric_limits<double>::infinity();
+  const double altitude = ctx.environment->altitude(ctx.state->position);
+  // The range along the beam (body +z) to the first echo: altitude / (cos φ
+  // cos θ) over a flat seabed.
+  const double beam = ctx.environment->echo_range(ctx.state->position,
+                                                  ctx.state->attitude * model::Vector3::UnitZ());
   const bool valid = std::isfinite(beam) && altitude > 0.0 && beam >= profile_.min_range_m &&
                      beam <= profile_.max_range_m;
   const double h = altitude_.apply(valid ? altitude : 0.0, noise_);

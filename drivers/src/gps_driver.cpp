@@ -18,6 +18,12 @@ GpsDriver::GpsDriver(const GpsProfile& profile, const SensorSetup& setup)
   down_ = NoiseChannel(profile.vertical, dt, noise_);
   speed_ = NoiseChannel(profile.speed, dt, noise_);
   course_ = NoiseChannel(profile.course, dt, noise_);
+  horizontal_accuracy_m_ = profile.horizontal_accuracy_m > 0.0
+                               ? profile.horizontal_accuracy_m
+                               : std::sqrt(2.0 * error_variance(profile.horizontal));
+  vertical_accuracy_m_ = profile.vertical_accuracy_m > 0.0
+                             ? profile.vertical_accuracy_m
+                             : std::sqrt(error_variance(profile.vertical));
 }
 
 model::Vector3 GpsDriver::antenna_ned(const SensorContext& ctx) const noexcept {
@@ -40,6 +46,9 @@ void GpsDriver::without_fix(lauv_msg_Gps& m) noexcept {
   m.valid = false;
   m.satellites = 0;
   m.hdop = 99.99;
+  m.vdop = 99.99;
+  m.horizontal_accuracy = kNoFixAccuracy;
+  m.vertical_accuracy = kNoFixAccuracy;
 }
 
 std::int64_t GpsDriver::measure(const SensorContext& ctx, lauv_msg_Gps& m) noexcept {
@@ -62,6 +71,9 @@ std::int64_t GpsDriver::measure(const SensorContext& ctx, lauv_msg_Gps& m) noexc
   const GeodeticPosition p = plane_.ned_to_geodetic(antenna + error);
   m.satellites = profile_.satellites;
   m.hdop = profile_.hdop;
+  m.vdop = profile_.vdop;
+  m.horizontal_accuracy = horizontal_accuracy_m_;
+  m.vertical_accuracy = vertical_accuracy_m_;
   m.latitude = p.latitude_deg;
   m.longitude = p.longitude_deg;
   m.altitude = p.altitude_m;

@@ -37,8 +37,11 @@ std::int64_t ImuDriver::measure(const SensorContext& ctx, lauv_msg_Imu& m) noexc
   }
   m.attitude[0] = wrap_pi(roll_.apply(euler[0], noise_));
   m.attitude[1] = wrap_pi(pitch_.apply(euler[1], noise_));
-  m.attitude[2] = wrap_pi(yaw_.apply(euler[2], noise_));
-  m.heading = wrap_two_pi(heading_.apply(euler[2], noise_));
+  // The heading is the AHRS's yaw (LSTS DUNE's GX3 driver sets psi_magnetic
+  // = psi), plus the heading channel's error of its own, if any.
+  const double yaw = yaw_.apply(euler[2], noise_);
+  m.attitude[2] = wrap_pi(yaw);
+  m.heading = wrap_two_pi(heading_.apply(yaw, noise_));
   return ctx.sim_time_ns;
 }
 

@@ -1,5 +1,6 @@
 #include "lauv/drivers/lbl_driver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,30 +18,35 @@ LblDriver::LblDriver(const LblProfile& profile, const SensorSetup& setup)
     : SensorOf(profile.timing, setup), profile_(profile) {
   if (profile_.beacons.empty())
     throw std::invalid_argument("LblDriver: no beacons");
-  range_ = NoiseChannel(profile.range, interval_s() * static_cast<double>(profile_.beacons.size()),
-                        noise_);
+  range_.reserve(profile_.beacons.size());
+  for (std::size_t i = 0; i < profile_.beacons.size(); ++i)
+    range_.emplace_back(profile.range, interval_s(), noise_);
 }
 
-std::int64_t LblDriver::measure(const SensorContext& ctx, lauv_msg_LblRange& m) noexcept {
-  const LblBeacon& beacon = profile_.beacons[next_];
-  next_ = (next_ + 1) % profile_.beacons.size();
+std::int64_t LblDriver::measure_message(const SensorContext& ctx, std::size_t i,
+                                        lauv_msg_LblRange& m) noexcept {
+  const LblBeacon& beacon = profile_.beacons[i];
   const double c = profile_.sound_speed;
   const double r = (beacon.position_ned - ctx.state->position).norm();
+  // Every beacon draws the same numbers on every ping, reply or not.
   const bool lost = noise_.uniform() < profile_.reply_loss;
-  const double measured = range_.apply(r, noise_);
+  const bool outlier = noise_.uniform() < profile_.outlier_probability;
+  const double extra = noise_.uniform() * profile_.outlier_max_m;
+  const double measured =
+      std::min(range_[i].apply(r, noise_) + (outlier ? extra : 0.0), profile_.max_range_m);
   const bool reply = ctx.state->position.z() > profile_.min_depth_m && r <= profile_.max_range_m &&
                      !lost && std::isfinite(r);
-
-  const double wait_s =
-      (reply ? 2.0 * r / c : 2.0 * profile_.max_range_m / c) + profile_.turnaround_s;
-  const std::int64_t arrival_ns = ctx.sim_time_ns + std::llround(wait_s * 1e9);
-
-  fill_header(m.header, ctx.vehicle_name, arrival_ns);
-  m.valid = reply;
+  if (!reply)
+    return kNoMessage;
+  // The report leaves the modem when its listening window closes.
+  const double window_s = 2.0 * profile_.max_range_m / c + profile_.turnaround_s;
+  const std::int64_t report_ns = ctx.sim_time_ns + std::llround(window_s * 1e9);
+  fill_header(m.header, ctx.vehicle_name, report_ns);
+  m.valid = true;
   m.beacon_id = beacon.id;
-  m.range = reply ? measured : 0.0;
-  m.travel_time = reply ? 2.0 * measured / c : 0.0;
-  return arrival_ns;
+  m.range = measured;
+  m.travel_time = 2.0 * measured / c;
+  return report_ns;
 }
 
 }  // namespace lauv::drivers

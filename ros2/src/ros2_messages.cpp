@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 
 #include "lauv/drivers/device_catalogue.hpp"
 #include "lauv/ros2/frames.hpp"
@@ -37,10 +38,6 @@ std::uint8_t actuator_mode(lauv_msg_ActuatorMode m) noexcept {
 }
 
 }  // namespace
-
-double error_variance(const drivers::NoiseProfile& n) noexcept {
-  return n.white_sigma * n.white_sigma + n.bias * n.bias + n.bias_sigma * n.bias_sigma;
-}
 
 std::string dds_topic_name(const std::string& ros_topic) {
   return ros_topic.starts_with('/') ? "rt" + ros_topic : "rt/" + ros_topic;
@@ -79,6 +76,12 @@ VehicleContext::VehicleContext(const std::string& vehicle, const drivers::Device
     altimeter_var = error_variance(p->altitude);
     altimeter_min_m = p->min_range_m;
     altimeter_max_m = p->max_range_m;
+  }
+  if (const auto& p = devices.sensor<drivers::devices::EchoSounder>()) {
+    echo_sounder_var = error_variance(p->range);
+    echo_sounder_min_m = p->min_range_m;
+    echo_sounder_max_m = p->max_range_m;
+    echo_sounder_fov_rad = p->beam_width_deg * std::numbers::pi / 180.0;
   }
 }
 
@@ -156,6 +159,23 @@ void to_ros(const lauv_msg_Altimeter& in, const VehicleContext& c,
   // REP 117: +inf when nothing is detected within the range window.
   out.range = in.valid ? static_cast<float>(in.altitude) : std::numeric_limits<float>::infinity();
   out.variance = static_cast<float>(c.altimeter_var);
+}
+
+void to_ros(const lauv_msg_EchoSounder& in, const VehicleContext& c,
+            sensor_msgs_msg_dds__Range_& out) noexcept {
+  out = {};
+  set_header(in.header, c.base_link, out.header);
+  out.radiation_type = 0;  // ULTRASOUND
+  out.field_of_view = static_cast<float>(c.echo_sounder_fov_rad);
+  out.min_range = static_cast<float>(c.echo_sounder_min_m);
+  out.max_range = static_cast<float>(c.echo_sounder_max_m);
+  // The device reads its range setting when nothing returns; REP 117 says
+  // +inf for that. An invalid reading is NaN.
+  const bool nothing = in.range >= c.echo_sounder_max_m;
+  out.range = !in.valid ? std::numeric_limits<float>::quiet_NaN()
+              : nothing ? std::numeric_limits<float>::infinity()
+                        : static_cast<float>(in.range);
+  out.variance = static_cast<float>(c.echo_sounder_var);
 }
 
 void to_ros(const lauv_msg_Ctd& in, const VehicleContext& c,

@@ -79,7 +79,7 @@ TEST_F(LauvsimdDds, EveryTopicAppearsWithItsTypeAndRate) {
   Collector<lauv_msg_DepthSensor> depth(p, "lauv_1/depth");
   Collector<lauv_msg_Gps> gps(p, "lauv_1/gps");
   Collector<lauv_msg_Dvl> dvl(p, "lauv_1/dvl");
-  Collector<lauv_msg_Altimeter> alt(p, "lauv_1/altimeter");
+  Collector<lauv_msg_EchoSounder> echo(p, "lauv_1/echo_sounder");
   Collector<lauv_msg_ThrusterState> thruster(p, "lauv_1/thruster/state");
   Collector<lauv_msg_FinState> fins(p, "lauv_1/fins/state");
   Collector<lauv_msg_GroundTruth> truth(p, "lauv_1/truth");
@@ -122,7 +122,7 @@ TEST_F(LauvsimdDds, EveryTopicAppearsWithItsTypeAndRate) {
   expect_rate(depth.samples(), 10, "depth");
   expect_rate(gps.samples(), 1, "gps");
   expect_rate(dvl.samples(), 5, "dvl");
-  expect_rate(alt.samples(), 5, "altimeter");
+  expect_rate(echo.samples(), 5, "echo_sounder");
   expect_rate(thruster.samples(), 10, "thruster/state");
   expect_rate(fins.samples(), 10, "fins/state");
   expect_rate(truth.samples(), 10, "truth");
@@ -163,10 +163,14 @@ TEST_F(LauvsimdDds, SensorNoiseMatchesTheProfile) {
     return std::sqrt(var / static_cast<double>(e.size() - 1));
   };
   std::vector<double> depth_error, gyro_error;
+  // In pressure: the driver's depth also has its zero and its own density and
+  // g (tested in tests/drivers), which are no noise.
   for (const auto& s : depth.samples()) {
     auto t = at.find(s.header.sim_time_ns);
     if (t != at.end() && s.header.sim_time_ns > 5'000 * kMs)  // settled afloat
-      depth_error.push_back(s.depth - t->second.position[2]);
+      depth_error.push_back(
+          (s.pressure - 101325.0 - 1000.0 * 9.81 * std::max(t->second.position[2], 0.0)) /
+          (1000.0 * 9.81));
   }
   for (const auto& s : imu.samples()) {
     auto t = at.find(s.header.sim_time_ns);

@@ -212,10 +212,12 @@ struct CountingSink final : drivers::SampleSink {
 
 // One second of the default LAUV: each device's samples at the rate its
 // device file gives (config/devices/lauv.yaml: IMU 50 Hz, depth 10 Hz, GPS
-// 1 Hz, DVL, altimeter and CTD 5 Hz, actuator feedback 10 Hz), ground truth at
-// dds.truth_rate_hz (10 Hz) and one clock mark per tick. GPS and DVL publish
-// invalid samples too, as the real devices do; the LBL replies depend on
-// the geometry and are not counted here.
+// 1 Hz, DVL, CTD and echo sounder 5 Hz, actuator feedback 10 Hz), ground
+// truth at dds.truth_rate_hz (10 Hz) and one clock mark per tick. GPS and DVL
+// publish invalid samples too, as the real devices do; the LBL replies depend
+// on the geometry and are not counted here; the echo sounder publishes while
+// its transducer is under water (the vehicle starts 0.5 m deep). The LAUV has
+// no down-looking altimeter.
 TEST_F(SimulationStep, DriversQueueTheirSamplesAtTheirRates) {
   Scenario none;
   Simulation sim(config_, none);
@@ -227,7 +229,8 @@ TEST_F(SimulationStep, DriversQueueTheirSamplesAtTheirRates) {
   EXPECT_EQ(sink.count[stream_id<lauv_msg_DepthSensor>], 10);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_Gps>], 1);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_Dvl>], 5);
-  EXPECT_EQ(sink.count[stream_id<lauv_msg_Altimeter>], 5);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_EchoSounder>], 5);
+  EXPECT_EQ(sink.count[stream_id<lauv_msg_Altimeter>], 0);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_Ctd>], 5);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_ThrusterState>], 10);
   EXPECT_EQ(sink.count[stream_id<lauv_msg_FinState>], 10);

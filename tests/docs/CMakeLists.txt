@@ -17,3 +17,7 @@ endif()
 add_test(NAME docs.run_doc_blocks_self_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_blocks_test.py)
 set_tests_properties(docs.run_doc_blocks_self_test PROPERTIES LABELS docs)
+# Every value of the LAUV's device file has its source in docs/drivers.md.
+add_test(NAME docs.device_file_values_have_their_sources
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/device_sources_test.py)
+set_tests_properties(docs.device_file_values_have_their_sources PROPERTIES LABELS docs)

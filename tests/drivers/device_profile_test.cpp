@@ -102,10 +102,11 @@ TEST_F(DeviceProfileTest, ShippedFileHasEveryDevice) {
   const DeviceProfile p = load_device_profile(kShipped);
   ASSERT_TRUE(p.sensor<devices::Imu>() && p.sensor<devices::Depth>() && p.sensor<devices::Gps>() &&
               p.sensor<devices::Lbl>() && p.sensor<devices::Dvl>() &&
-              p.sensor<devices::Altimeter>());
+              p.sensor<devices::EchoSounder>() && p.sensor<devices::Ctd>());
+  EXPECT_FALSE(p.sensor<devices::Altimeter>());  // the LAUV's altitude is the DVL's
   EXPECT_EQ(p.sensor<devices::Imu>()->timing.rate_hz, 50.0);
   EXPECT_EQ(p.sensor<devices::Imu>()->timing.jitter, JitterKind::kNormal);
-  EXPECT_DOUBLE_EQ(p.sensor<devices::Lbl>()->timing.rate_hz, 0.5);  // period_s: 2.0
+  EXPECT_DOUBLE_EQ(p.sensor<devices::Lbl>()->timing.rate_hz, 1.0 / 3.0);  // period_s: 3.0
   ASSERT_EQ(p.sensor<devices::Lbl>()->beacons.size(), 2u);
   EXPECT_EQ(p.sensor<devices::Lbl>()->beacons[1].id, 2u);
   EXPECT_EQ(p.sensor<devices::Lbl>()->beacons[1].position_ned, model::Vector3(0.0, 100.0, 3.0));
@@ -120,7 +121,7 @@ TEST_F(DeviceProfileTest, ShippedFileHasEveryDevice) {
   for (const auto& d : sensors.drivers())
     topics.emplace_back(d->topic());
   EXPECT_EQ(topics,
-            (std::vector<std::string>{"imu", "depth", "gps", "lbl", "dvl", "altimeter", "ctd"}));
+            (std::vector<std::string>{"imu", "depth", "gps", "lbl", "dvl", "ctd", "echo_sounder"}));
 }
 
 TEST_F(DeviceProfileTest, AbsentSectionsAreNotSimulated) {
@@ -137,7 +138,7 @@ TEST_F(DeviceProfileTest, AbsentSectionsAreNotSimulated) {
 }
 
 TEST_F(DeviceProfileTest, UnknownKey) {
-  expect_refused("  min_range_m: 0.3", "  min_rnage_m: 0.3", "altimeter.min_rnage_m",
+  expect_refused("  min_range_m: 0.15", "  min_rnage_m: 0.15", "echo_sounder.min_rnage_m",
                  "unknown key");
 }
 
@@ -228,12 +229,12 @@ TEST_F(DeviceProfileTest, UnknownJitterKind) {
 }
 
 TEST_F(DeviceProfileTest, RateAndPeriodTogether) {
-  expect_refused("    period_s: 2.0 ", "    rate_hz: 0.5\n    period_s: 2.0 ", "lbl.timing.rate_hz",
+  expect_refused("    period_s: 3.0 ", "    rate_hz: 0.5\n    period_s: 3.0 ", "lbl.timing.rate_hz",
                  "exactly one");
 }
 
 TEST_F(DeviceProfileTest, PhaseBeyondThePeriod) {
-  expect_refused("    phase_ticks: 9\n", "    phase_ticks: 20\n", "altimeter.timing.phase_ticks",
+  expect_refused("    phase_ticks: 9\n", "    phase_ticks: 20\n", "echo_sounder.timing.phase_ticks",
                  "[0, 20)");
 }
 

@@ -104,6 +104,25 @@ TEST(ImuDriver, RotatedGravityAndAttitude) {
   EXPECT_NEAR(m.heading, yaw, 1e-12);                // compass heading in [0, 2π)
 }
 
+// The heading is the AHRS's yaw (DUNE's GX3 driver: psi_magnetic = psi): with
+// yaw noise and no heading error of its own the two agree on every sample.
+TEST(ImuDriver, HeadingIsTheMeasuredYaw) {
+  ImuProfile p;
+  p.timing = rate(50.0);
+  p.yaw.white_sigma = 0.01;
+  p.yaw.bias_sigma = 0.02;
+  ImuDriver imu(p, setup<devices::Imu>());
+  Truth truth;
+  truth.set_euler(0.0, 0.0, 100 * kDeg);
+  double spread = 0.0;
+  for (const OutgoingSample& s : run(imu, truth, 0, 200)) {
+    const lauv_msg_Imu& m = s.as<lauv_msg_Imu>();
+    EXPECT_NEAR(m.heading, m.attitude[2], 1e-12);  // yaw in (0, π) here: no wrap
+    spread = std::max(spread, std::abs(m.attitude[2] - 100 * kDeg));
+  }
+  EXPECT_GT(spread, 0.005);  // the yaw is noisy: the equality is not trivial
+}
+
 // A steady turn at u = 1.5 m/s, r = 0.2 rad/s: centripetal acceleration
 // u r = 0.3 m/s² towards starboard (+y), although ν̇ = 0.
 TEST(ImuDriver, SteadyTurnFeelsTheCentripetalAcceleration) {
@@ -175,6 +194,36 @@ TEST(DepthDriver, DepthIsDerivedFromThePressure) {
   EXPECT_NEAR(m.depth, 10.0 * 1000.0 / 1025.0, 1e-12);
 }
 
+// The driver zeroes at its first reading near the surface, as DUNE's Keller
+// driver does: the offset of the sensor is gone from the depth after it; a
+// driver that never zeroes keeps it. DUNE's constants: 1025 kg/m³, 9.80665.
+TEST(DepthDriver, ZeroesAtTheSurfaceWithItsOwnDensityAndGravity) {
+  DepthProfile p;
+  p.timing = rate(10.0);
+  p.pressure.bias = 500.0;
+  p.driver_water_density = 1025.0;
+  p.driver_gravity = 9.80665;
+  p.zero_at_surface_m = 0.2;
+  DepthDriver zeroing(p, setup<devices::Depth>());
+  DepthProfile never = p;
+  never.zero_at_surface_m = 0.0;
+  DepthDriver fixed(never, setup<devices::Depth>());
+  Truth truth;
+  truth.state.position.z() = 5.0;  // starts under water: not yet zeroed
+  const double offset = 500.0 / (1025.0 * 9.80665);
+  const double at5 = kRho * kG * 5.0 / (1025.0 * 9.80665);
+  EXPECT_NEAR(one(zeroing, truth).as<lauv_msg_DepthSensor>().depth, at5 + offset, 1e-12);
+  truth.state.position.z() = 0.1;  // surfaces: zeroes on 0.1 m of water and the offset
+  EXPECT_NEAR(one(zeroing, truth, 10).as<lauv_msg_DepthSensor>().depth, 0.0, 1e-12);
+  truth.state.position.z() = 5.0;
+  const double after = kRho * kG * 4.9 / (1025.0 * 9.80665);
+  EXPECT_NEAR(one(zeroing, truth, 20).as<lauv_msg_DepthSensor>().depth, after, 1e-12);
+  EXPECT_NEAR(one(fixed, truth, 20).as<lauv_msg_DepthSensor>().depth, at5 + offset, 1e-12);
+  truth.state.position.z() = 0.0;  // once only
+  EXPECT_NEAR(one(zeroing, truth, 30).as<lauv_msg_DepthSensor>().depth,
+              -kRho * kG * 0.1 / (1025.0 * 9.80665), 1e-12);
+}
+
 // --- GPS ---------------------------------------------------------------------
 
 GpsProfile gps_profile() {
@@ -213,6 +262,38 @@ TEST(GpsDriver, FixOnlyAtTheSurfaceAfterTheTimeToFirstFix) {
       EXPECT_EQ(m.hdop, 99.99);
     }
   }
+}
+
+// The receiver's accuracy estimates and DOPs, which a navigation filter gates
+// on: the profile's 1σ unless given, and large without a fix.
+TEST(GpsDriver, ReportsItsAccuracyAndDops) {
+  GpsProfile p = gps_profile();
+  p.time_to_first_fix_s = 0.0;
+  p.horizontal.white_sigma = 0.7;
+  p.horizontal.bias_sigma = 2.0;
+  p.vertical.white_sigma = 1.0;
+  p.vertical.bias_sigma = 3.5;
+  p.hdop = 0.8;
+  p.vdop = 1.4;
+  GpsDriver derived(p, setup<devices::Gps>(GeodeticOrigin{41.185, -8.706, 0.0}));
+  Truth truth;
+  lauv_msg_Gps m = one(derived, truth).as<lauv_msg_Gps>();
+  ASSERT_TRUE(m.valid);
+  EXPECT_NEAR(m.horizontal_accuracy, std::sqrt(2.0 * (0.49 + 4.0)), 1e-12);
+  EXPECT_NEAR(m.vertical_accuracy, std::sqrt(1.0 + 12.25), 1e-12);
+  EXPECT_EQ(m.hdop, 0.8);
+  EXPECT_EQ(m.vdop, 1.4);
+  p.horizontal_accuracy_m = 2.5;
+  p.vertical_accuracy_m = 4.0;
+  GpsDriver given(p, setup<devices::Gps>(GeodeticOrigin{41.185, -8.706, 0.0}));
+  m = one(given, truth).as<lauv_msg_Gps>();
+  EXPECT_EQ(m.horizontal_accuracy, 2.5);
+  EXPECT_EQ(m.vertical_accuracy, 4.0);
+  truth.state.position.z() = 3.0;  // under water: no fix
+  m = one(given, truth, 100).as<lauv_msg_Gps>();
+  EXPECT_FALSE(m.valid);
+  EXPECT_EQ(m.horizontal_accuracy, GpsDriver::kNoFixAccuracy);
+  EXPECT_EQ(m.vdop, 99.99);
 }
 
 TEST(GpsDriver, AntennaHeightDecidesWhetherItIsOutOfTheWater) {
@@ -274,55 +355,77 @@ LblProfile lbl_profile() {
   return p;
 }
 
-TEST(LblDriver, PingsBeaconsInTurnAndReleasesAtTheReply) {
+// The modem pings every beacon at once and reports the replies when its
+// listening window (2 max_range / c + turnaround) closes: every range of a
+// ping carries the report's time.
+TEST(LblDriver, PingsAllBeaconsAndReportsWhenTheWindowCloses) {
   LblDriver lbl(lbl_profile(), setup<devices::Lbl>());
   Truth truth;
   truth.state.position = {0.0, 0.0, 5.0};
   const auto s = run(lbl, truth, 0, 1000);  // pings at 0, 2, 4, 6, 8 s
-  ASSERT_EQ(s.size(), 5u);
+  ASSERT_EQ(s.size(), 10u);
+  const std::int64_t window = std::llround((2.0 * 1000.0 / 1500.0 + 0.05) * 1e9);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const lauv_msg_LblRange& m = s[i].as<lauv_msg_LblRange>();
-    const double r = i % 2 == 0 ? 100.0 : 200.0;
+    const bool first = i % 2 == 0;  // in the order of the beacon list
+    const double r = first ? 100.0 : 200.0;
     EXPECT_TRUE(m.valid);
-    EXPECT_EQ(m.beacon_id, i % 2 == 0 ? 7u : 9u);
+    EXPECT_EQ(m.beacon_id, first ? 7u : 9u);
     EXPECT_NEAR(m.range, r, 1e-9);
     EXPECT_NEAR(m.travel_time, 2.0 * r / 1500.0, 1e-12);
-    const std::int64_t ping = static_cast<std::int64_t>(i) * 2'000'000'000;
-    const std::int64_t arrival = ping + std::llround((2.0 * r / 1500.0 + 0.05) * 1e9);
-    EXPECT_EQ(m.header.sim_time_ns, arrival);
-    EXPECT_EQ(s[i].release_ns, arrival);
+    const std::int64_t ping = static_cast<std::int64_t>(i / 2) * 2'000'000'000;
+    EXPECT_EQ(m.header.sim_time_ns, ping + window);
+    EXPECT_EQ(s[i].release_ns, ping + window);
   }
 }
 
-TEST(LblDriver, NoReplyAtTheSurfaceOrOutOfRange) {
+// A transponder that does not reply gets no message, as from the modem.
+TEST(LblDriver, NoMessageAtTheSurfaceOrOutOfRange) {
   Truth truth;
   truth.state.position = {0.0, 0.0, 0.3};  // above min_depth
   {
     LblDriver lbl(lbl_profile(), setup<devices::Lbl>());
-    for (const OutgoingSample& s : run(lbl, truth, 0, 1000)) {
-      EXPECT_FALSE(s.as<lauv_msg_LblRange>().valid);
-      EXPECT_EQ(s.as<lauv_msg_LblRange>().range, 0.0);
-    }
+    EXPECT_TRUE(run(lbl, truth, 0, 1000).empty());
   }
   LblProfile far = lbl_profile();
-  far.beacons = {{3, {1500.0, 0.0, 5.0}}};
+  far.beacons = {{3, {1500.0, 0.0, 5.0}}, {4, {0.0, 300.0, 5.0}}};
   LblDriver lbl(far, setup<devices::Lbl>());
   truth.state.position = {0.0, 0.0, 5.0};
   const OutgoingSample s = one(lbl, truth);
-  EXPECT_FALSE(s.as<lauv_msg_LblRange>().valid);
-  EXPECT_EQ(s.as<lauv_msg_LblRange>().beacon_id, 3u);
-  // Reported when the listening window for max_range closes.
-  EXPECT_EQ(s.release_ns, std::llround((2.0 * 1000.0 / 1500.0 + 0.05) * 1e9));
+  EXPECT_EQ(s.as<lauv_msg_LblRange>().beacon_id, 4u);
+  EXPECT_NEAR(s.as<lauv_msg_LblRange>().range, 300.0, 1e-9);
 }
 
-TEST(LblDriver, LostReplies) {
+TEST(LblDriver, LostRepliesMakeNoMessage) {
   LblProfile p = lbl_profile();
   p.reply_loss = 1.0;
   LblDriver lbl(p, setup<devices::Lbl>());
   Truth truth;
   truth.state.position = {0.0, 0.0, 5.0};
-  for (const OutgoingSample& s : run(lbl, truth, 0, 1000))
-    EXPECT_FALSE(s.as<lauv_msg_LblRange>().valid);
+  EXPECT_TRUE(run(lbl, truth, 0, 1000).empty());
+}
+
+// An outlier is longer than the true range, by at most outlier_max_m; with
+// probability 0.3 about 30 % of the replies are.
+TEST(LblDriver, OutliersAreLongerByUpToTheirMaximum) {
+  LblProfile p = lbl_profile();
+  p.timing.rate_hz = 1.0;
+  p.outlier_probability = 0.3;
+  p.outlier_max_m = 40.0;
+  LblDriver lbl(p, setup<devices::Lbl>());
+  Truth truth;
+  truth.state.position = {0.0, 0.0, 5.0};
+  const auto s = run(lbl, truth, 0, 100 * 1000);  // 1000 pings, 2000 replies
+  ASSERT_EQ(s.size(), 2000u);
+  int outliers = 0;
+  for (const OutgoingSample& x : s) {
+    const lauv_msg_LblRange& m = x.as<lauv_msg_LblRange>();
+    const double excess = m.range - (m.beacon_id == 7 ? 100.0 : 200.0);
+    EXPECT_GE(excess, -1e-9);
+    EXPECT_LE(excess, 40.0);
+    outliers += excess > 1e-9 ? 1 : 0;
+  }
+  EXPECT_NEAR(outliers / 2000.0, 0.3, 5 * std::sqrt(0.3 * 0.7 / 2000.0));
 }
 
 // --- DVL and altimeter -------------------------------------------------------
@@ -386,6 +489,146 @@ TEST(AltimeterDriver, ValidWithinItsBeamRange) {
   EXPECT_FALSE(one(alt, truth, 30).as<lauv_msg_Altimeter>().valid);
   Truth open_water;
   EXPECT_FALSE(one(alt, open_water, 40).as<lauv_msg_Altimeter>().valid);
+}
+
+// Level over a flat seabed each Janus beam ranges h / cos 30°; over a seabed
+// rising 1 in 10 ahead the forward beams are shorter, and the reported
+// altitude is the mean of the beams' vertical parts.
+TEST(DvlDriver, AltitudeFromItsFourBeams) {
+  DvlProfile p;
+  p.timing = rate(5.0);
+  DvlDriver dvl(p, setup<devices::Dvl>());
+  Truth flat(40.0);
+  flat.state.position.z() = 20.0;
+  const lauv_msg_Dvl m = one(dvl, flat).as<lauv_msg_Dvl>();
+  ASSERT_TRUE(m.bottom_lock);
+  const double c30 = std::cos(30 * kDeg), s30 = std::sin(30 * kDeg);
+  for (double r : m.beam_range)
+    EXPECT_NEAR(r, 20.0 / c30, 1e-9);
+  EXPECT_NEAR(m.altitude, 20.0, 1e-9);
+
+  Truth slope(40.0);
+  model::EnvironmentParams e = slope.environment.params();
+  e.seabed_slope = {-0.1, 0.0};  // shallower northwards
+  slope.environment = model::Environment(e, 0);
+  slope.state.position.z() = 20.0;
+  const lauv_msg_Dvl s = one(dvl, slope, 20).as<lauv_msg_Dvl>();
+  ASSERT_TRUE(s.bottom_lock);
+  // A beam with horizontal part (a, b) per metre meets z = 40 − 0.1 x:
+  // 20 + t c30 = 40 − 0.1 t a  →  t = 20 / (c30 + 0.1 a).
+  const double k = s30 / std::sqrt(2.0);
+  const double fore = 20.0 / (c30 + 0.1 * k), aft = 20.0 / (c30 - 0.1 * k);
+  EXPECT_NEAR(s.beam_range[0], fore, 1e-9);  // 45°: ahead, starboard
+  EXPECT_NEAR(s.beam_range[1], aft, 1e-9);   // 135°: astern
+  EXPECT_NEAR(s.beam_range[2], aft, 1e-9);
+  EXPECT_NEAR(s.beam_range[3], fore, 1e-9);
+  EXPECT_NEAR(s.altitude, c30 * (fore + aft) / 2.0, 1e-9);
+  EXPECT_GT(s.altitude, 20.0 + 1e-3);  // the beams' mean reads high over a slope (1/x is convex)
+}
+
+// Two beams lost (a wall of the window) is no lock: three are needed.
+TEST(DvlDriver, TwoBeamsAreNotEnoughForLock) {
+  DvlProfile p;
+  p.timing = rate(5.0);
+  p.max_altitude_m = 20.0;
+  DvlDriver dvl(p, setup<devices::Dvl>());
+  Truth truth(40.0);
+  truth.state.position.z() = 20.5;  // 19.5 m: every beam in the window
+  EXPECT_TRUE(one(dvl, truth).as<lauv_msg_Dvl>().bottom_lock);
+  // Rolled 10° (starboard down): the port beams (225°, 315°) tilt outwards
+  // and see farther than 20 m vertically; the starboard ones return: two.
+  truth.set_euler(10 * kDeg, 0.0, 0.0);
+  const lauv_msg_Dvl m = one(dvl, truth, 20).as<lauv_msg_Dvl>();
+  EXPECT_FALSE(m.bottom_lock);
+  EXPECT_EQ(m.altitude, 0.0);
+  int returns = 0;
+  for (double r : m.beam_range)
+    returns += r > 0.0 ? 1 : 0;
+  EXPECT_EQ(returns, 2);
+}
+
+EchoSounderProfile echo_profile() {
+  EchoSounderProfile p;
+  p.timing = rate(5.0);
+  p.beam_width_deg = 0.0;  // one ray: exact ranges
+  p.min_range_m = 0.15;
+  p.max_range_m = 30.0;
+  p.min_depth_m = 0.2;
+  return p;
+}
+
+// Ahead, level: an obstacle on the beam gives its near side's distance;
+// nothing within the range setting reads the range setting, valid.
+TEST(EchoSounderDriver, RangeToAnObstacleAheadAndItsRangeSettingWithNothing) {
+  EchoSounderDriver echo(echo_profile(), setup<devices::EchoSounder>());
+  Truth truth(100.0);
+  truth.state.position = {0.0, 0.0, 5.0};
+  lauv_msg_EchoSounder m = one(echo, truth).as<lauv_msg_EchoSounder>();
+  EXPECT_TRUE(m.valid);
+  EXPECT_EQ(m.range, 30.0);  // open water ahead
+
+  model::EnvironmentParams e = truth.environment.params();
+  e.obstacles = {{{22.0, 0.0, 5.0}, 2.0}};
+  truth.environment = model::Environment(e, 0);
+  m = one(echo, truth, 20).as<lauv_msg_EchoSounder>();
+  EXPECT_TRUE(m.valid);
+  EXPECT_NEAR(m.range, 20.0, 1e-12);
+  // Turned 90° to starboard it no longer looks at it.
+  truth.set_euler(0.0, 0.0, 90 * kDeg);
+  EXPECT_EQ(one(echo, truth, 40).as<lauv_msg_EchoSounder>().range, 30.0);
+}
+
+// Looking ahead over a seabed that rises 1 in 5 from 25 m, at 5 m deep: the
+// beam meets it where 25 − 0.2 x = 5, 100 m ahead: beyond the 30 m setting.
+// Pitched down 30° the beam meets it at t with 5 + t/2 = 25 − 0.2 t cos 30°.
+TEST(EchoSounderDriver, RangeToASlopingSeabedAlongTheBeam) {
+  EchoSounderDriver echo(echo_profile(), setup<devices::EchoSounder>());
+  Truth truth(25.0);
+  model::EnvironmentParams e = truth.environment.params();
+  e.seabed_slope = {-0.2, 0.0};
+  truth.environment = model::Environment(e, 0);
+  truth.state.position = {0.0, 0.0, 5.0};
+  EXPECT_EQ(one(echo, truth).as<lauv_msg_EchoSounder>().range, 30.0);
+  truth.set_euler(0.0, -30 * kDeg, 0.0);
+  const double t = 20.0 / (0.5 + 0.2 * std::cos(30 * kDeg));
+  EXPECT_NEAR(one(echo, truth, 20).as<lauv_msg_EchoSounder>().range, t, 1e-9);
+}
+
+// The beam's orientation (DUNE's "Sonar orientation"): pitch −90° looks down.
+// Its cone's edge sees what the axis misses: an obstacle 3° off the axis.
+TEST(EchoSounderDriver, OrientationAndBeamWidth) {
+  EchoSounderProfile p = echo_profile();
+  p.orientation_deg = {0.0, -90.0, 0.0};
+  EchoSounderDriver down(p, setup<devices::EchoSounder>());
+  Truth truth(18.0);
+  truth.state.position = {0.0, 0.0, 5.0};
+  EXPECT_NEAR(one(down, truth).as<lauv_msg_EchoSounder>().range, 13.0, 1e-9);
+
+  EchoSounderProfile wide = echo_profile();
+  wide.beam_width_deg = 10.0;
+  EchoSounderDriver cone(wide, setup<devices::EchoSounder>());
+  Truth ahead(100.0);
+  model::EnvironmentParams e = ahead.environment.params();
+  // A 0.3 m sphere 20 m ahead and 20 tan 5° = 1.75 m to starboard.
+  e.obstacles = {{{20.0 * std::cos(5 * kDeg), 20.0 * std::sin(5 * kDeg), 5.0}, 0.3}};
+  ahead.environment = model::Environment(e, 0);
+  ahead.state.position = {0.0, 0.0, 5.0};
+  EXPECT_NEAR(one(cone, ahead).as<lauv_msg_EchoSounder>().range, 19.7, 1e-3);
+  EXPECT_EQ(one(down, ahead, 20).as<lauv_msg_EchoSounder>().range, 30.0);  // 95 m below: none
+}
+
+TEST(EchoSounderDriver, NothingAtTheSurfaceAndTooNearIsNoEcho) {
+  EchoSounderDriver echo(echo_profile(), setup<devices::EchoSounder>());
+  Truth truth(100.0);
+  truth.state.position = {0.0, 0.0, 0.1};  // transducer above min_depth
+  VectorSink sink;
+  echo.sample(truth.at(0), sink);
+  EXPECT_TRUE(sink.samples.empty());
+  model::EnvironmentParams e = truth.environment.params();
+  e.obstacles = {{{1.1, 0.0, 5.0}, 1.0}};  // 0.1 m ahead: nearer than min_range
+  truth.environment = model::Environment(e, 0);
+  truth.state.position = {0.0, 0.0, 5.0};
+  EXPECT_EQ(one(echo, truth, 20).as<lauv_msg_EchoSounder>().range, 30.0);
 }
 
 }  // namespace

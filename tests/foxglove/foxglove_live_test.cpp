@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,8 @@
 
 #include "config_text.hpp"
 #include "daemon_process.hpp"
+#include "lauv/drivers/device_catalogue.hpp"
+#include "lauv/drivers/device_profile.hpp"
 #include "lauv/drivers/topic_catalogue.hpp"
 #include "lauv/idl/idl_schema.hpp"
 #include "node_judge.hpp"
@@ -47,7 +50,7 @@ std::unique_ptr<DaemonProcess> start_daemon(const TestDir& dir, int domain, cons
                                             const std::string& vehicle, double speed,
                                             double duration,
                                             const std::vector<std::string>& extra = {}) {
-  std::string text = with_dds(fast_config_text(), domain);
+  std::string text = with_acoustics_at_surface(with_dds(fast_config_text(), domain), dir);
   text = replace_once(text, "name: lauv_1", "name: " + vehicle);
   const fs::path config = dir.write(name + ".yaml", text);
   std::string faults = "faults:\n";
@@ -117,11 +120,19 @@ json summary_of(DaemonProcess& client) {
   return json::parse(out, nullptr, false);
 }
 
-/// Every per-vehicle topic the daemon publishes, "<vehicle>/<name>".
+/// Every per-vehicle topic the daemon publishes samples on, "<vehicle>/<name>":
+/// the catalogue's, less the devices the shipped device file does not carry.
 std::vector<std::string> daemon_topics(const std::string& vehicle) {
+  const drivers::DeviceProfile carried = drivers::load_device_profile(kDeviceFile);
+  std::vector<std::string> absent;
+  drivers::for_each_type(drivers::Devices{}, [&]<class D>(std::type_identity<D>) {
+    if (!carried.sensor<D>())
+      absent.emplace_back(D::name);
+  });
   std::vector<std::string> out;
   for (const dds::TopicSpec& s : drivers::topic_catalogue())
-    if (s.per_vehicle && s.direction == dds::Direction::kDaemonPublishes)
+    if (s.per_vehicle && s.direction == dds::Direction::kDaemonPublishes &&
+        std::find(absent.begin(), absent.end(), s.name) == absent.end())
       out.push_back(vehicle + "/" + s.name);
   for (const char* f : {"foxglove/pose", "foxglove/hull"})
     out.push_back(vehicle + "/" + f);

@@ -91,7 +91,8 @@ TEST(FoxgloveDecoding, EveryMessageOfA30sRunDecodesToWhatTheDaemonWrote) {
   TestDir dir;
   // Fast mode at 10× real time: 3 s of wall time, so that the telemetry
   // (every 0.1 s of wall time here) is in the recording too.
-  const auto config = dir.write("config.yaml", with_dds(fast_config_text(), 198));
+  const auto config =
+      dir.write("config.yaml", with_acoustics_at_surface(with_dds(fast_config_text(), 198), dir));
   const fs::path mcap = dir / "run.mcap", trace = dir / "trace.csv";
   const RunResult r =
       run_lauvsimd(dir.path(), {"--config", config.string(), "--duration", "30", "--speed", "10",
@@ -106,9 +107,9 @@ TEST(FoxgloveDecoding, EveryMessageOfA30sRunDecodesToWhatTheDaemonWrote) {
 
   // Every topic the daemon publishes, and every message of it.
   for (const char* topic :
-       {"lauv_1/imu", "lauv_1/depth", "lauv_1/gps", "lauv_1/lbl", "lauv_1/dvl", "lauv_1/altimeter",
-        "lauv_1/ctd", "lauv_1/thruster/state", "lauv_1/fins/state", "lauv_1/truth", "lauvsim/clock",
-        "lauvsim/telemetry"}) {
+       {"lauv_1/imu", "lauv_1/depth", "lauv_1/gps", "lauv_1/lbl", "lauv_1/dvl",
+        "lauv_1/echo_sounder", "lauv_1/ctd", "lauv_1/thruster/state", "lauv_1/fins/state",
+        "lauv_1/truth", "lauvsim/clock", "lauvsim/telemetry"}) {
     const json& t = d["topics"][topic];
     ASSERT_TRUE(t.is_object()) << topic << " is not in the recording";
     EXPECT_GT(t["messages"].get<int>(), 0) << topic;

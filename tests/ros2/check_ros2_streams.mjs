@@ -128,10 +128,12 @@ const streams = {
   [`rt/${vehicle}/dvl/twist`]: [`${vehicle}/dvl`, (n) => ({ header: header(n, base), twist: {
     twist: { linear: flu(n.velocity), angular: { x: 0, y: 0, z: 0 } },
     ...cov((d) => ({ covariance: diag([...[1, 1, 1].map(() => ms(d.dvl.velocity)), 1e6, 1e6, 1e6]) })) } })],
-  [`rt/${vehicle}/altimeter`]: [`${vehicle}/altimeter`, (n) => ({ header: header(n, base), radiation_type: 0,
-    range: n.valid ? Math.fround(n.altitude) : Infinity,
-    ...cov((d) => ({ min_range: Math.fround(d.altimeter.min_range_m), max_range: Math.fround(d.altimeter.max_range_m),
-                     variance: Math.fround(ms(d.altimeter.altitude)) })) })],
+  // The device reads its range setting when nothing returns: REP 117's +inf.
+  [`rt/${vehicle}/echo_sounder`]: [`${vehicle}/echo_sounder`, (n) => ({ header: header(n, base), radiation_type: 0,
+    ...cov((d) => ({ min_range: Math.fround(d.echo_sounder.min_range_m), max_range: Math.fround(d.echo_sounder.max_range_m),
+                     field_of_view: Math.fround(d.echo_sounder.beam_width_deg * Math.PI / 180),
+                     range: !n.valid ? NaN : n.range >= d.echo_sounder.max_range_m ? Infinity : Math.fround(n.range),
+                     variance: Math.fround(ms(d.echo_sounder.range)) })) })],
   [`rt/${vehicle}/ctd`]: [`${vehicle}/ctd`, (n) => ({ header: header(n, base), conductivity: n.conductivity,
     temperature: n.temperature, pressure: n.pressure, salinity: n.salinity, sound_speed: n.sound_speed })],
   [`rt/${vehicle}/thruster/state`]: [`${vehicle}/thruster/state`, (n) => ({ header: header(n, base),

@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
   streams.push_back(subscribe<Imu_PubSubType, Imu_>(p, sub, v + "/imu"));
   streams.push_back(subscribe<FluidPressure_PubSubType, FluidPressure_>(p, sub, v + "/pressure"));
   streams.push_back(subscribe<NavSatFix_PubSubType, NavSatFix_>(p, sub, v + "/gps/fix"));
-  streams.push_back(subscribe<Range_PubSubType, Range_>(p, sub, v + "/altimeter"));
+  streams.push_back(subscribe<Range_PubSubType, Range_>(p, sub, v + "/echo_sounder"));
   streams.push_back(
       subscribe<geometry_msgs::msg::dds_::TwistWithCovarianceStamped_PubSubType,
                 geometry_msgs::msg::dds_::TwistWithCovarianceStamped_>(p, sub, v + "/dvl/twist"));

@@ -59,7 +59,7 @@ std::vector<std::string> udp_local_addresses(pid_t pid) {
 TEST(Ros2FastDds, AFastDdsNodeReadsEveryStreamAndMovesTheThruster) {
   TestDir dir;
   constexpr int kDomain = 225;
-  std::string text = with_dds(default_config_text(), kDomain);
+  std::string text = with_acoustics_at_surface(with_dds(default_config_text(), kDomain), dir);
   text = set_key(text, "  ros2:", "true");
   const auto config = dir.write("config.yaml", text);
   LaunchOptions d;
@@ -92,7 +92,7 @@ TEST(Ros2FastDds, AFastDdsNodeReadsEveryStreamAndMovesTheThruster) {
 
   const json r = json::parse(node.out());
   for (const char* topic :
-       {"/lauv_1/imu", "/lauv_1/pressure", "/lauv_1/gps/fix", "/lauv_1/altimeter",
+       {"/lauv_1/imu", "/lauv_1/pressure", "/lauv_1/gps/fix", "/lauv_1/echo_sounder",
         "/lauv_1/dvl/twist", "/lauv_1/ctd", "/lauv_1/lbl", "/lauv_1/thruster/state",
         "/lauv_1/fins/state", "/lauv_1/odometry/truth", "/tf", "/clock"}) {
     EXPECT_GT(r["topics"][topic].get<int>(), 0) << topic << ": " << r.dump();

@@ -42,7 +42,7 @@ std::filesystem::path write_device_noise(const TestDir& dir) {
   const auto& depth = *p.sensor<drivers::devices::Depth>();
   const auto& gps = *p.sensor<drivers::devices::Gps>();
   const auto& dvl = *p.sensor<drivers::devices::Dvl>();
-  const auto& alt = *p.sensor<drivers::devices::Altimeter>();
+  const auto& echo = *p.sensor<drivers::devices::EchoSounder>();
   const json j = {
       {"imu",
        {{"gyro", noise(imu.gyro)},
@@ -52,10 +52,11 @@ std::filesystem::path write_device_noise(const TestDir& dir) {
       {"depth", {{"pressure", noise(depth.pressure)}}},
       {"gps", {{"horizontal", noise(gps.horizontal)}, {"vertical", noise(gps.vertical)}}},
       {"dvl", {{"velocity", noise(dvl.velocity)}}},
-      {"altimeter",
-       {{"altitude", noise(alt.altitude)},
-        {"min_range_m", alt.min_range_m},
-        {"max_range_m", alt.max_range_m}}}};
+      {"echo_sounder",
+       {{"range", noise(echo.range)},
+        {"min_range_m", echo.min_range_m},
+        {"max_range_m", echo.max_range_m},
+        {"beam_width_deg", echo.beam_width_deg}}}};
   return dir.write("device-noise.json", j.dump());
 }
 
@@ -90,7 +91,7 @@ LaunchOptions capture_options(int domain, const std::string& until_s, const std:
 TEST(Ros2Streams, EveryStreamDecodesWithRos2sOwnSerialisationAndSaysWhatTheNativeOneSays) {
   TestDir dir;
   constexpr int kDomain = 220;
-  std::string text = with_dds(fast_config_text(), kDomain);
+  std::string text = with_acoustics_at_surface(with_dds(fast_config_text(), kDomain), dir);
   text = set_key(text, "  ros2:", "true");
   text = set_key(text, "  truth_rate_hz:", "100");
   const auto config = dir.write("config.yaml", text);
@@ -105,10 +106,10 @@ TEST(Ros2Streams, EveryStreamDecodesWithRos2sOwnSerialisationAndSaysWhatTheNativ
 
   const json r = judge(capture, write_device_noise(dir));
   ASSERT_TRUE(r.contains("streams")) << r.dump(1);
-  for (const char* topic :
-       {"rt/lauv_1/imu", "rt/lauv_1/pressure", "rt/lauv_1/gps/fix", "rt/lauv_1/lbl",
-        "rt/lauv_1/dvl/twist", "rt/lauv_1/altimeter", "rt/lauv_1/ctd", "rt/lauv_1/thruster/state",
-        "rt/lauv_1/fins/state", "rt/lauv_1/odometry/truth", "rt/tf", "rt/clock"}) {
+  for (const char* topic : {"rt/lauv_1/imu", "rt/lauv_1/pressure", "rt/lauv_1/gps/fix",
+                            "rt/lauv_1/lbl", "rt/lauv_1/dvl/twist", "rt/lauv_1/echo_sounder",
+                            "rt/lauv_1/ctd", "rt/lauv_1/thruster/state", "rt/lauv_1/fins/state",
+                            "rt/lauv_1/odometry/truth", "rt/tf", "rt/clock"}) {
     SCOPED_TRACE(topic);
     ASSERT_TRUE(r["streams"].contains(topic)) << "no sample of " << topic << "\n" << r.dump(1);
     const json& t = r["streams"][topic];
@@ -124,7 +125,7 @@ TEST(Ros2Streams, EveryStreamDecodesWithRos2sOwnSerialisationAndSaysWhatTheNativ
   // Humble's Range ends before Jazzy's variance: its readers see those 4
   // bytes more, in every message, and every other type is the same in both.
   for (const auto& [topic, t] : r["streams"].items()) {
-    if (topic == "rt/lauv_1/altimeter") {
+    if (topic == "rt/lauv_1/echo_sounder") {
       EXPECT_EQ(t["trailing_humble"], t["messages"]) << topic;
       EXPECT_EQ(t["trailing_humble_bytes"], json::array({4})) << topic;
     } else {
@@ -150,7 +151,8 @@ TEST(Ros2Streams, InLockstepTheClockAndTheStampsAgreeTickForTick) {
   text = set_key(text, "  ros2:", "true");
   const auto config = dir.write("config.yaml", text);
   const auto capture = dir / "capture.jsonl";
-  DaemonProcess capturer(dir.path(), capture_options(kDomain, "30", "120", capture, true));
+  // 25 s: the mission lasts about 30 s, its end depending on the flight.
+  DaemonProcess capturer(dir.path(), capture_options(kDomain, "25", "120", capture, true));
   std::this_thread::sleep_for(1s);
   LaunchOptions d;
   d.args = {"--config", config.string()};
@@ -173,7 +175,7 @@ TEST(Ros2Streams, InLockstepTheClockAndTheStampsAgreeTickForTick) {
   ASSERT_TRUE(r.contains("clock")) << r.dump(1);
   const json& clock = r["clock"];
   EXPECT_EQ(clock["steps_ns"], json::array({"10000000"})) << clock.dump();
-  EXPECT_GE(clock["messages"].get<int>(), 3000) << clock.dump();
+  EXPECT_GE(clock["messages"].get<int>(), 2500) << clock.dump();
   EXPECT_EQ(clock["native_clocks"], clock["messages_to_common_end"]) << clock.dump();
   EXPECT_EQ(clock["native_clocks_in_ros_clock"], clock["native_clocks"]) << clock.dump();
   for (const auto& [topic, t] : r["streams"].items()) {

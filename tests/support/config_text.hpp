@@ -83,6 +83,21 @@ inline std::string fast_config_text() {
   return set_key(text, "  period_s:", "0.1");
 }
 
+/// `text` with lauv_1's device file a copy of the shipped one, written into
+/// `dir`, whose acoustic devices work at the surface too (LBL and echo
+/// sounder min_depth_m -1). On the LAUV they are silent at the surface; a test
+/// of a dialect that needs a sample of every stream from a vehicle afloat
+/// uses this.
+inline std::string with_acoustics_at_surface(const std::string& text, const TestDir& dir) {
+  std::string devices = read_text(kDeviceFile);
+  devices = replace_once(devices, "  min_depth_m: 0.5            # no reply with the vehicle",
+                         "  min_depth_m: -1.0           # no reply with the vehicle");
+  devices = replace_once(devices, "  min_depth_m: 0.2            # not used at the surface",
+                         "  min_depth_m: -1.0           # not used at the surface");
+  const auto file = dir.write("devices-acoustics-at-surface.yaml", devices);
+  return replace_once(text, "devices: " + kDeviceFile, "devices: " + file.string());
+}
+
 /// Adds a vehicle (LAUV file) after the existing ones, `north` m ahead.
 inline std::string add_vehicle(const std::string& text, const std::string& name, double north) {
   return replace_once(text, "\nlogging:",

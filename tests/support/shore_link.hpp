@@ -33,7 +33,8 @@ inline std::string shore_daemon_text(int domain) {
 inline std::unique_ptr<DaemonProcess> start_shore_daemon(const TestDir& dir,
                                                          const std::string& text) {
   LaunchOptions o;
-  o.args = {"--config", dir.write("lauvsimd.yaml", text).string()};
+  // At the surface, with its acoustic devices heard there too: every stream has samples.
+  o.args = {"--config", dir.write("lauvsimd.yaml", with_acoustics_at_surface(text, dir)).string()};
   return std::make_unique<DaemonProcess>(dir.path(), o);
 }
 

@@ -1,9 +1,10 @@
-// The echo-sounder altimeter (an Imagenex-class single-beam sounder on the
-// LAUV), at the CB, its beam along body +z. It sees the seabed when the beam
-// range to the flat seabed, altitude / (cos φ cos θ), is within
-// [min_range_m, max_range_m] (so a steep pitch loses the bottom, as on the
-// vehicle); it then reports the vertical altitude above the seabed with
-// noise, otherwise valid = false and 0.
+// A down-looking echo-sounder altimeter (for vehicles that carry one; the
+// LAUV's altitude comes from its DVL, and its sounder looks ahead:
+// echo_sounder_driver.hpp), at the CB, its beam along body +z. It sees the
+// seabed when the range along the beam to the first echo (altitude / (cos φ
+// cos θ) over a flat seabed) is within [min_range_m, max_range_m], so a steep
+// pitch loses the bottom, as on a vehicle; it then reports the vertical
+// altitude above the seabed with noise, otherwise valid = false and 0.
 #pragma once
 
 #include "lauv/drivers/noise_model.hpp"

@@ -25,6 +25,7 @@
 #include "lauv/drivers/ctd_driver.hpp"
 #include "lauv/drivers/depth_driver.hpp"
 #include "lauv/drivers/dvl_driver.hpp"
+#include "lauv/drivers/echo_sounder_driver.hpp"
 #include "lauv/drivers/fault_targets.hpp"
 #include "lauv/drivers/gps_driver.hpp"
 #include "lauv/drivers/imu_driver.hpp"
@@ -109,12 +110,25 @@ struct Dvl {
 };
 struct Altimeter {
   static constexpr const char* name = "altimeter";
-  static constexpr const char* summary = "echo sounder: altitude above the seabed";
+  static constexpr const char* summary = "down-looking altimeter: altitude above the seabed";
   using Message = lauv_msg_Altimeter;
   using Profile = AltimeterProfile;
   using Driver = AltimeterDriver;
   static constexpr FaultField fault_fields[] = {
       {"altitude", offsetof(Message, altitude), 1, "m"},
+  };
+  static constexpr const char* valid_flag = "valid";
+  static constexpr std::size_t valid_offset = offsetof(Message, valid);
+};
+struct EchoSounder {
+  static constexpr const char* name = "echo_sounder";
+  static constexpr const char* summary =
+      "forward-looking echo sounder: range to the nearest echo in its beam";
+  using Message = lauv_msg_EchoSounder;
+  using Profile = EchoSounderProfile;
+  using Driver = EchoSounderDriver;
+  static constexpr FaultField fault_fields[] = {
+      {"range", offsetof(Message, range), 1, "m"},
   };
   static constexpr const char* valid_flag = "valid";
   static constexpr std::size_t valid_offset = offsetof(Message, valid);
@@ -139,7 +153,7 @@ struct Ctd {
 /// Every device, in sampling order: the samples of a tick are queued in this
 /// order. A new device goes at the end (the order of the others then stays).
 using Devices = TypeList<devices::Imu, devices::Depth, devices::Gps, devices::Lbl, devices::Dvl,
-                         devices::Altimeter, devices::Ctd>;
+                         devices::Altimeter, devices::Ctd, devices::EchoSounder>;
 
 /// The loop's streams that are not devices: the actuator drivers' feedback,
 /// the ground truth, the faults' starts and ends, and the end-of-tick clock

@@ -1,10 +1,16 @@
 // The Doppler velocity log (a 600 kHz–1 MHz class DVL on the LAUV), at the CB
-// with its axes along the body axes. Bottom lock needs a seabed and the
-// altitude above it (seabed depth − depth, vertical) within
-// [min_altitude_m, max_altitude_m]. With lock it reports the velocity over
-// ground in body axes (the linear part of ν, which is relative to the Earth,
-// not to the water) and the altitude, each with noise; without lock
-// bottom_lock = false and zeros.
+// with its axes along the body axes. Four beams in a Janus X: each tilted
+// `beam_angle_deg` from the body's +z, at azimuths 45°, 135°, 225° and 315°
+// from +x. Each beam ranges to the seabed (or an obstacle) along its
+// direction (model::Environment::echo_range); a beam has a return when its
+// range times cos(beam angle) is within [min_altitude_m, max_altitude_m].
+// Bottom lock needs three beams with a return (the three-beam solution).
+// With lock it reports the velocity over ground in body axes (the linear part
+// of ν, which is relative to the Earth, not to the water), with noise, and the
+// altitude: the mean of the returning beams' ranges times cos(beam angle),
+// so a sloping seabed and the vehicle's attitude show in it as on the real
+// device. Without lock bottom_lock = false and zeros; beam ranges without a
+// return are 0.
 #pragma once
 
 #include <array>
@@ -19,9 +25,12 @@ struct DvlProfile {
   TimingProfile timing;
   double min_altitude_m = 0.3;
   double max_altitude_m = 110.0;
-  NoiseProfile velocity;  // per axis, m/s
-  NoiseProfile altitude;  // m
+  double beam_angle_deg = 30.0;  // each beam's tilt from the body's +z
+  NoiseProfile velocity;         // per axis, m/s
+  NoiseProfile altitude;         // each beam's range, m
 };
+
+inline constexpr int kDvlBeams = 4;
 
 template <class A>
 void serialize(A& a, DvlProfile& p) {
@@ -33,16 +42,20 @@ void serialize(A& a, DvlProfile& p) {
   a.rule("max_altitude_m", [&](const auto&) {
     return range_window_problem(p.min_altitude_m, p.max_altitude_m, "min_altitude_m");
   });
+  a.field("beam_angle_deg", p.beam_angle_deg,
+          {.unit = "deg",
+           .range = model::between(0, 60),
+           .doc = "each beam's tilt from body +z (Janus X at 45° + k 90° azimuth)"});
   a.section("velocity", p.velocity, {.doc = "per axis, m/s over ground"});
-  a.section("altitude", p.altitude, {.doc = "m"});
+  a.section("altitude", p.altitude, {.doc = "each beam's range, m"});
 }
 
 class DvlDriver final : public SensorOf<lauv_msg_Dvl> {
  public:
   DvlDriver(const DvlProfile& profile, const SensorSetup& setup);
 
-  /// What the DVL reports without bottom lock (header kept): no lock, no
-  /// velocity, altitude 0.
+  /// What the DVL reports with no return at all (header kept; a fault's
+  /// lost lock): no lock, no velocity, altitude and beam ranges 0.
   static void without_lock(lauv_msg_Dvl& m) noexcept;
 
  private:
@@ -50,7 +63,9 @@ class DvlDriver final : public SensorOf<lauv_msg_Dvl> {
 
   DvlProfile profile_;
   std::array<NoiseChannel, 3> velocity_;
-  NoiseChannel altitude_;
+  std::array<NoiseChannel, kDvlBeams> beam_;
+  std::array<model::Vector3, kDvlBeams> beam_body_;  // unit directions
+  double cos_beam_;
 };
 
 }  // namespace lauv::drivers

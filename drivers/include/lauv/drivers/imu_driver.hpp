@@ -5,7 +5,8 @@
 //                     acceleration in body axes, from the step's ν̇ and ν),
 //                     g = R(q)ᵀ (0, 0, g): level and at rest it reads (0, 0, −g)
 //   attitude          ZYX roll, pitch, yaw of the truth + the AHRS filter's error
-//   heading           yaw wrapped to [0, 2π) + the compass error (its own channel)
+//   heading           the measured yaw wrapped to [0, 2π), + an error of its own
+//                     (the heading channel; 0 for an AHRS whose heading is its yaw)
 #pragma once
 
 #include <array>
@@ -22,7 +23,7 @@ struct ImuProfile {
   NoiseProfile accelerometer;  // per axis, m/s²
   NoiseProfile roll_pitch;     // AHRS roll and pitch, rad
   NoiseProfile yaw;            // AHRS yaw, rad
-  NoiseProfile heading;        // compass heading, rad
+  NoiseProfile heading;        // heading's error on top of the yaw's, rad
 };
 
 template <class A>
@@ -32,7 +33,7 @@ void serialize(A& a, ImuProfile& p) {
   a.section("accelerometer", p.accelerometer, {.doc = "per axis, m/s²"});
   a.section("roll_pitch", p.roll_pitch, {.doc = "AHRS roll and pitch, rad"});
   a.section("yaw", p.yaw, {.doc = "AHRS yaw, rad"});
-  a.section("heading", p.heading, {.doc = "compass heading, rad"});
+  a.section("heading", p.heading, {.doc = "heading's own error on top of the yaw's, rad"});
 }
 
 class ImuDriver final : public SensorOf<lauv_msg_Imu> {

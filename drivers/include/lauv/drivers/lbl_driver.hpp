@@ -1,15 +1,20 @@
-// Long-baseline acoustic ranging (the LAUV's acoustic modem interrogating
-// transponders). Every ping period the modem pings the next beacon of the
-// configured list, in turn. A reply needs the vehicle under water (depth >
+// Long-baseline acoustic ranging, as the LAUV's acoustic modem does it (a
+// WHOI Micro-Modem with LSTS DUNE's Sensors.MLBL driver). Every ping period
+// the modem interrogates all the configured transponders at once and listens
+// for `2 max_range_m / c + turnaround_s`; when that window closes it reports
+// the travel times of the replies it heard in one line, and the driver
+// stamps every range with the report's time (header.sim_time_ns: the report,
+// not the reply). A reply needs the vehicle under water (depth >
 // `min_depth_m`: at the surface the transducer is in the air or in the
 // surface noise), the beacon within `max_range_m`, and not to be lost
-// (`reply_loss`). The reply arrives at ping time + 2 r / c + turnaround: the
-// sample's latency is the acoustic travel time, and header.sim_time_ns is
-// the arrival. It reports the measured one-way range (true range + noise) and
-// the two-way travel time 2 r_measured / c (the modem subtracts the known
-// turnaround). Without a reply, valid = false is reported when the listening
-// window (2 max_range / c + turnaround) closes. The range is the vehicle's at
-// ping time: its motion during the travel time (≤ 2 m/s × 1.4 s) is not modelled.
+// (`reply_loss`); a transponder that did not reply gets no message, as on the
+// vehicle. With probability `outlier_probability` a reply is an outlier
+// (multipath, a false detection): its range is longer by up to
+// `outlier_max_m` (uniform; at most max_range_m). A message reports the
+// measured one-way range (true range + noise, a channel per beacon) and the
+// two-way travel time 2 r_measured / c (the modem subtracts the known
+// turnaround). The range is the vehicle's at ping time: its motion during the
+// travel time (≤ 2 m/s × 2 s) is not modelled.
 #pragma once
 
 #include <cstdint>
@@ -33,8 +38,10 @@ struct LblProfile {
   double turnaround_s = 0.0;    // transponder's reply delay
   double min_depth_m = 0.5;
   double max_range_m = 1000.0;
-  double reply_loss = 0.0;  // probability that a reply is lost, [0, 1]
-  NoiseProfile range;       // m
+  double reply_loss = 0.0;           // probability that a reply is lost, [0, 1]
+  double outlier_probability = 0.0;  // probability that a reply is an outlier, [0, 1]
+  double outlier_max_m = 0.0;        // an outlier is longer by up to this, m
+  NoiseProfile range;                // m
 };
 
 template <class A>
@@ -51,9 +58,9 @@ template <class A>
 void serialize(A& a, LblProfile& p) {
   using model::above;
   a.section("timing", p.timing,
-            {.required = true, .doc = "its rate is the ping rate (one beacon per ping, in turn)"});
+            {.required = true, .doc = "its rate is the ping rate (all beacons per ping)"});
   a.sections("beacons", p.beacons,
-             {.required = true, .min_items = 1, .doc = "the transponders, pinged in turn"});
+             {.required = true, .min_items = 1, .doc = "the transponders, all pinged at once"});
   for (std::size_t i = 0; i < p.beacons.size(); ++i) {
     const std::string key = "beacons[" + std::to_string(i) + "].id";
     a.rule(key.c_str(), [&p, i](const auto&) { return duplicate_beacon_problem(p.beacons, i); });
@@ -67,6 +74,10 @@ void serialize(A& a, LblProfile& p) {
           {.unit = "m", .range = above(0), .doc = "no reply from farther"});
   a.field("reply_loss", p.reply_loss,
           {.range = model::kProbability, .doc = "probability that a reply is lost"});
+  a.field("outlier_probability", p.outlier_probability,
+          {.range = model::kProbability, .doc = "probability that a reply is an outlier"});
+  a.field("outlier_max_m", p.outlier_max_m,
+          {.unit = "m", .range = model::at_least(0), .doc = "an outlier is longer by up to this"});
   a.section("range", p.range, {.doc = "one-way range, m"});
 }
 
@@ -76,11 +87,12 @@ class LblDriver final : public SensorOf<lauv_msg_LblRange> {
   LblDriver(const LblProfile& profile, const SensorSetup& setup);
 
  private:
-  std::int64_t measure(const SensorContext& ctx, lauv_msg_LblRange& m) noexcept override;
+  std::size_t messages_per_sample() const noexcept override { return profile_.beacons.size(); }
+  std::int64_t measure_message(const SensorContext& ctx, std::size_t beacon,
+                               lauv_msg_LblRange& m) noexcept override;
 
   LblProfile profile_;
-  std::size_t next_ = 0;  // beacon of the next ping
-  NoiseChannel range_;
+  std::vector<NoiseChannel> range_;  // one per beacon (its own turn-on bias)
 };
 
 }  // namespace lauv::drivers

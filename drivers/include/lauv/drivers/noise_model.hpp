@@ -26,6 +26,13 @@ struct NoiseProfile {
   static constexpr const char* key_table = "noise";  // docs/drivers.md
 };
 
+/// The mean square of a channel's error at turn-on: white_sigma² + bias² +
+/// bias_sigma² (the random walk grows with time and is not in it). What a
+/// device reports as its accuracy, and ROS 2's covariances.
+inline double error_variance(const NoiseProfile& n) noexcept {
+  return n.white_sigma * n.white_sigma + n.bias * n.bias + n.bias_sigma * n.bias_sigma;
+}
+
 /// Every key defaults to 0: an absent key is no such error term.
 template <class A>
 void serialize(A& a, NoiseProfile& n) {

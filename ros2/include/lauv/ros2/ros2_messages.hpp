@@ -37,9 +37,9 @@ builtin_interfaces_msg_dds__Time_ ros_time(std::int64_t ns) noexcept;
 /// Its inverse.
 std::int64_t sim_time_ns(const builtin_interfaces_msg_dds__Time_& t) noexcept;
 
-/// The mean square of an error as the device file models it at turn-on:
-/// white_sigma² + bias² + bias_sigma².
-double error_variance(const drivers::NoiseProfile& n) noexcept;
+/// The mean square of an error as the device file models it at turn-on
+/// (drivers/noise_model.hpp).
+using drivers::error_variance;
 
 /// Variance given to what a device does not measure (the DVL's rotation):
 /// large enough that a filter gives it no weight. ROS has no "unknown" for
@@ -58,6 +58,8 @@ struct VehicleContext {
   double gps_horizontal_var = 0, gps_vertical_var = 0;
   double dvl_velocity_var = 0;
   double altimeter_var = 0, altimeter_min_m = 0, altimeter_max_m = 0;
+  double echo_sounder_var = 0, echo_sounder_min_m = 0, echo_sounder_max_m = 0;
+  double echo_sounder_fov_rad = 0;
 };
 
 /// The ROS 2 form of native message type M; specialised below for each
@@ -81,6 +83,7 @@ LAUV_ROS2_FORM(lauv_msg_LblRange, lauv_msgs_msg_dds__LblRange_, "lbl");
 LAUV_ROS2_FORM(lauv_msg_Dvl, geometry_msgs_msg_dds__TwistWithCovarianceStamped_, "dvl/twist");
 LAUV_ROS2_FORM(lauv_msg_Altimeter, sensor_msgs_msg_dds__Range_, "altimeter");
 LAUV_ROS2_FORM(lauv_msg_Ctd, lauv_msgs_msg_dds__Ctd_, "ctd");
+LAUV_ROS2_FORM(lauv_msg_EchoSounder, sensor_msgs_msg_dds__Range_, "echo_sounder");
 LAUV_ROS2_FORM(lauv_msg_ThrusterState, lauv_msgs_msg_dds__ThrusterState_, "thruster/state");
 LAUV_ROS2_FORM(lauv_msg_FinState, lauv_msgs_msg_dds__FinState_, "fins/state");
 LAUV_ROS2_FORM(lauv_msg_GroundTruth, nav_msgs_msg_dds__Odometry_, "odometry/truth");
