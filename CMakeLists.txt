@@ -33,6 +33,7 @@ add_subdirectory(model)
 add_subdirectory(idl)
 add_subdirectory(dds)
 add_subdirectory(recording)  # MCAP recordings of the DDS traffic
+add_subdirectory(fit)        # device profiles fitted back from recordings (docs/drivers.md)
 add_subdirectory(drivers)
 add_subdirectory(ros2)       # the ROS 2 dialect of the streams (docs/ros2.md)
 add_subdirectory(cli)        # the command-line conventions of every program (docs/cli.md)
