@@ -7,11 +7,14 @@ add_executable(lauvsim
   stability_command.cpp
   simulate_command.cpp
   record_info_command.cpp
+  recording_input.cpp
+  fit_timing_command.cpp
+  fit_noise_command.cpp
   fault_command.cpp
   campaign_command.cpp
 )
 target_link_libraries(lauvsim PRIVATE
-  lauv::model lauv::recording lauv::topics lauv::cli lauv::campaign lauv::platform
+  lauv::model lauv::recording lauv::fit lauv::topics lauv::cli lauv::campaign lauv::platform
   nlohmann_json::nlohmann_json lauv::build_flags)
 # What `lauvsim campaign` starts and runs: this build's programs and report
 # script while the trees are there, else the installed ones (lauvsim-tools).

@@ -34,6 +34,12 @@ void add_simulate_command(CLI::App& app);
 /// `lauvsim record-info`: channels and counts of an MCAP recording, closed or truncated.
 void add_record_info_command(CLI::App& app);
 
+/// `lauvsim fit-timing`: a recording's stream timing as the device file's timing: sections.
+void add_fit_timing_command(CLI::App& app);
+
+/// `lauvsim fit-noise`: the Allan deviation of a static IMU recording, as noise keys.
+void add_fit_noise_command(CLI::App& app);
+
 /// `lauvsim fault`: a fault injected into a running lauvsimd, over DDS.
 void add_fault_command(CLI::App& app);
 

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   add_stability_command(app);
   add_simulate_command(app);
   add_record_info_command(app);
+  add_fit_timing_command(app);
+  add_fit_noise_command(app);
   add_fault_command(app);
   add_campaign_command(app);
   // The subcommands run from parse(): their errors leave it as exceptions.
