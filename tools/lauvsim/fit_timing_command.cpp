@@ -187,6 +187,7 @@ void run_fit_timing(const FitTimingArgs& args) {
              {"device", f.role.device ? json(f.role.name) : json(nullptr)},
              {"received", f.fit.received},
              {"expected", f.fit.expected},
+             {"period_ns", f.fit.period_ns},
              {"period_s", static_cast<double>(f.fit.period_ns) * 1e-9},
              {"rate_hz", 1e9 / static_cast<double>(f.fit.period_ns)},
              {"period_estimated", f.fit.period_estimated},
