@@ -145,7 +145,7 @@ void run_fit_noise(const FitNoiseArgs& args) {
                  "evenly sampled\n";
   if (used < kMinSamples)
     throw CommandFailed("topic '" + args.topic + "' has " + std::to_string(used) +
-                        " usable samples after --skip " + num(args.skip_s) +
+                        " usable samples after --skip " + num(args.skip_s, 9) +
                         ": too few for an Allan deviation (at least " +
                         std::to_string(kMinSamples) + ")");
 
