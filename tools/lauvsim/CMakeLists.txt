@@ -6,6 +6,7 @@ add_executable(lauvsim
   trim_command.cpp
   stability_command.cpp
   simulate_command.cpp
+  record_command.cpp
   record_info_command.cpp
   recording_input.cpp
   fit_timing_command.cpp

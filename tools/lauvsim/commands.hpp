@@ -34,6 +34,10 @@ void add_simulate_command(CLI::App& app);
 /// `lauvsim record-info`: channels and counts of an MCAP recording, closed or truncated.
 void add_record_info_command(CLI::App& app);
 
+/// `lauvsim record`: a subscriber-only recorder of a DDS domain's vehicle topics (the real
+/// drivers).
+void add_record_command(CLI::App& app);
+
 /// `lauvsim fit-timing`: a recording's stream timing as the device file's timing: sections.
 void add_fit_timing_command(CLI::App& app);
 

@@ -13,16 +13,19 @@ int main(int argc, char** argv) {
   using namespace lauv::tools;
   CLI::App app{
       "lauvsim: analysis tools for the LAUV vehicle model (shared/spec/lauv-model.md), "
-      "fault injection into a running lauvsimd, and campaigns of many runs",
+      "recording and fitting of the drivers' streams, fault injection into a running "
+      "lauvsimd, and campaigns of many runs",
       "lauvsim"};
   lauv::cli::use_conventions(app,
                              "0 ok, 1 the analysis cannot answer (fault: not confirmed; "
-                             "campaign: a run could not be made), 64 usage, 66 no such input "
-                             "file, 69 DDS unavailable, 78 invalid vehicle or campaign file");
+                             "campaign: a run could not be made; record: nothing recorded), 64 "
+                             "usage, 66 no such input file, 69 DDS unavailable, 73 the "
+                             "recording cannot be created, 78 invalid vehicle or campaign file");
   app.require_subcommand(1, 1);
   add_trim_command(app);
   add_stability_command(app);
   add_simulate_command(app);
+  add_record_command(app);
   add_record_info_command(app);
   add_fit_timing_command(app);
   add_fit_noise_command(app);
