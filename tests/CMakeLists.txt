@@ -1,9 +1,11 @@
-# lauv_add_test(NAME SOURCES file... [LIBS lib...] [LABELS label...])
+# lauv_add_test(NAME SOURCES file... [LIBS lib...] [LABELS label...] [RESOURCE_LOCK lock...])
 # One GoogleTest executable; each TEST becomes its own ctest entry. Every test
 # sees tests/support/ (processes, DDS collectors, configuration texts).
-# Label "concurrency" marks tests that the tsan preset runs too.
+# Label "concurrency" marks tests that the tsan preset runs too. RESOURCE_LOCK
+# (e.g. dds_domain_231): executables that share a DDS domain, one of them
+# needing it without a daemon, never run at the same time under ctest -j.
 function(lauv_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;RESOURCE_LOCK" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} lauv::build_flags GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
@@ -12,6 +14,9 @@ function(lauv_add_test name)
   set(props TIMEOUT 300)
   if(ARG_LABELS)
     list(APPEND props LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_RESOURCE_LOCK)
+    list(APPEND props RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${props})
 endfunction()

@@ -19,7 +19,8 @@ add_test(NAME tools.cli_conventions
 set_tests_properties(tools.cli_conventions PROPERTIES TIMEOUT 300)
 
 # lauvsim fault against a running lauvsimd, over loopback DDS.
-lauv_add_test(tools_lauvsim_fault_test SOURCES lauvsim_fault_test.cpp)
+# Its domain + 1 (231) is "a domain without a daemon"; tests/fit's recorder test runs one there.
+lauv_add_test(tools_lauvsim_fault_test SOURCES lauvsim_fault_test.cpp RESOURCE_LOCK dds_domain_231)
 target_compile_definitions(tools_lauvsim_fault_test PRIVATE
   LAUVSIM_EXE="$<TARGET_FILE:lauvsim>" LAUVSIMD_EXE="$<TARGET_FILE:lauvsimd>")
 add_dependencies(tools_lauvsim_fault_test lauvsim lauvsimd)
