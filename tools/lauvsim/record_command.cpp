@@ -136,6 +136,7 @@ void print_counts(const recording::DdsRecorder& recorder, const RecordArgs& a,
   for (const recording::RecordedCount& c : counts)
     std::cout << "  " << std::left << std::setw(static_cast<int>(width)) << c.topic << std::right
               << std::setw(9) << c.messages << "\n";
+  std::cout << std::flush;  // before stderr's last line, where both go to one file
 }
 
 void run_record(const RecordArgs& a) {
