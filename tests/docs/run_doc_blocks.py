@@ -32,7 +32,8 @@ BLOCK_TIMEOUT_S = 120
 # The programs that join a DDS domain: a command running one must name the
 # page's domain (--domain 73) or read a configuration of the tree's config/
 # (whose domains the test replaces), so that it never joins another's domain.
-DDS_PROGRAM_RE = re.compile(r"\b(lauvsimd|lauvsim-autopilot|lauvsim-bridge|lauvsim-console|lauvsim-foxglove|"
+# lauvsim joins one in its record and fault commands only.
+DDS_PROGRAM_RE = re.compile(r"\b(lauvsimd|lauvsim (?:record|fault)|lauvsim-autopilot|lauvsim-bridge|lauvsim-console|lauvsim-foxglove|"
                             r"lauvsim-rt-loop|lauvsim-rt-dds)(?=\s|$)")
 OWN_DOMAIN_RE = re.compile(r"--(?:vehicle-)?domain[ =]|--config[ =]config/")
 
