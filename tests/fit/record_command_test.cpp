@@ -82,10 +82,9 @@ struct Device {
   std::int64_t period_ns;
 };
 // config/devices/lauv.yaml's rates, and the daemon's truth (dds.truth_rate_hz: 10).
-constexpr Device kDevices[] = {{"lauv_1/imu", 20'000'000},   {"lauv_1/depth", 100'000'000},
-                               {"lauv_1/dvl", 200'000'000},  {"lauv_1/altimeter", 200'000'000},
-                               {"lauv_1/ctd", 200'000'000},  {"lauv_1/gps", 1'000'000'000},
-                               {"lauv_1/truth", 100'000'000}};
+constexpr Device kDevices[] = {{"lauv_1/imu", 20'000'000},    {"lauv_1/depth", 100'000'000},
+                               {"lauv_1/dvl", 200'000'000},   {"lauv_1/ctd", 200'000'000},
+                               {"lauv_1/gps", 1'000'000'000}, {"lauv_1/truth", 100'000'000}};
 
 TEST(LauvsimRecord, BesideLauvsimdItRecordsWhatTheDaemonsOwnRecordingHas) {
   TestDir dir;
@@ -95,7 +94,7 @@ TEST(LauvsimRecord, BesideLauvsimdItRecordsWhatTheDaemonsOwnRecordingHas) {
                                                     domain, "--vehicle", "lauv_1"}));
   DaemonProcess found(dir.path(), lauvsim("found", {(dir / "found.mcap").string(), "--domain",
                                                     domain, "--wait", "60"}));
-  ASSERT_TRUE(named.wait_for_log("recording 18 topics of lauv_1")) << named.err();
+  ASSERT_TRUE(named.wait_for_log("recording 19 topics of lauv_1")) << named.err();
   ASSERT_TRUE(found.wait_for_log("waiting up to")) << found.err();
 
   // 30 s of sim time at 10× real time: 3 s, slow enough for best-effort readers.
@@ -104,7 +103,7 @@ TEST(LauvsimRecord, BesideLauvsimdItRecordsWhatTheDaemonsOwnRecordingHas) {
                                 "--record", (dir / "daemon.mcap").string()});
   ASSERT_TRUE(daemon.status.exited && daemon.status.code == 0) << daemon.status.describe() << "\n"
                                                                << daemon.err;
-  EXPECT_TRUE(found.wait_for_log("recording 18 topics of lauv_1", std::chrono::seconds(1)))
+  EXPECT_TRUE(found.wait_for_log("recording 19 topics of lauv_1", std::chrono::seconds(1)))
       << found.err();
   // SIGINT for one, SIGTERM for the other: both end the recording cleanly.
   named.signal(SIGINT);
@@ -181,7 +180,7 @@ TEST(LauvsimRecord, AFileThatCannotBeCreatedIsExit73BeforeDds) {
     ASSERT_TRUE(s);
     EXPECT_TRUE(s->exited && s->code == 73) << s->describe() << "\n" << p.err();
     EXPECT_NE(p.err().find(out.string() + ": cannot be created"), std::string::npos) << p.err();
-    EXPECT_EQ(p.err().find("recording 18 topics"), std::string::npos) << p.err();
+    EXPECT_EQ(p.err().find("recording 19 topics"), std::string::npos) << p.err();
   }
 }
 
