@@ -28,8 +28,6 @@
 // best-effort recorder is not flooded; a sample DDS loses anyway is counted
 // apart (seq gaps) and changes neither the dropout nor the latency fit.
 #include <gtest/gtest.h>
-#include <stdio.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +42,7 @@
 #include "daemon_process.hpp"
 #include "lauv/drivers/device_profile.hpp"
 #include "lauv/drivers/timing_model.hpp"
+#include "run_command.hpp"
 #include "test_dir.hpp"
 
 namespace lauv::fit {
@@ -89,23 +88,8 @@ const char* const kDepthHistogram =
     "# the depth sensor's latency, us\n"
     "10000 500\n20000 2000\n30000 4000\n40000 2000\n60000 1000\n90000 500\n";
 
-struct Output {
-  int exit_code = -1;
-  std::string out;
-};
-
-Output run(const std::string& command) {
-  Output r;
-  FILE* p = popen(command.c_str(), "r");
-  if (p == nullptr)
-    return r;
-  char buf[65536];
-  for (std::size_t n = 0; (n = fread(buf, 1, sizeof buf, p)) > 0;)
-    r.out.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test_support::CommandOutput;
+using test_support::run_command;
 
 /// Latency (s) → count, a distribution's points with `offset_s` added.
 std::map<double, double> points(const drivers::LatencyDistribution& d, double offset_s) {
@@ -192,11 +176,12 @@ TEST(FitRoundTrip, A600sFastRunIsFittedBackToItsDeviceFile) {
 
   const std::string lauvsim = LAUVSIM_EXE;
   const std::string in_dir = "cd '" + dir.path().string() + "' && '" + lauvsim + "' ";
-  const Output timing_json = run(in_dir + "fit-timing run.mcap --outdir fit --json");
+  const CommandOutput timing_json = run_command(in_dir + "fit-timing run.mcap --outdir fit --json");
   ASSERT_EQ(timing_json.exit_code, 0) << timing_json.out;
   const json t = json::parse(timing_json.out);
   EXPECT_EQ(t["hand_over"]["resolution_s"].get<double>(), 0.01);
-  const Output timing_yaml = run(in_dir + "fit-timing run.mcap --outdir fit 2>&1 >timing.yaml");
+  const CommandOutput timing_yaml =
+      run_command(in_dir + "fit-timing run.mcap --outdir fit 2>&1 >timing.yaml");
   ASSERT_EQ(timing_yaml.exit_code, 0) << timing_yaml.out;
 
   struct Expected {
@@ -242,8 +227,8 @@ TEST(FitRoundTrip, A600sFastRunIsFittedBackToItsDeviceFile) {
               << " expected, " << (*f)["transport_lost"] << " lost by DDS)\n";
   }
 
-  const Output noise_json =
-      run(in_dir + "fit-noise run.mcap --topic lauv_1/imu --skip 10 --outdir fit --json");
+  const CommandOutput noise_json =
+      run_command(in_dir + "fit-noise run.mcap --topic lauv_1/imu --skip 10 --outdir fit --json");
   ASSERT_EQ(noise_json.exit_code, 0) << noise_json.out;
   const json noise = json::parse(noise_json.out);
   EXPECT_EQ(noise["rate_hz"].get<double>(), kImuRate);
@@ -277,8 +262,8 @@ TEST(FitRoundTrip, A600sFastRunIsFittedBackToItsDeviceFile) {
   EXPECT_EQ(alone.sensor<drivers::devices::Depth>()->timing.phase_ticks, 1);
   EXPECT_EQ(alone.sensor<drivers::devices::Depth>()->timing.jitter,
             drivers::JitterKind::kHistogram);
-  const Output noise_yaml =
-      run(in_dir + "fit-noise run.mcap --topic lauv_1/imu --skip 10 --outdir fit");
+  const CommandOutput noise_yaml =
+      run_command(in_dir + "fit-noise run.mcap --topic lauv_1/imu --skip 10 --outdir fit");
   ASSERT_EQ(noise_yaml.exit_code, 0) << noise_yaml.out;
   std::string merged = read_text(dir / "timing.yaml");
   merged = replace_once(merged, "\nimu:\n", "\nimu:\n" + imu_body(noise_yaml.out));

@@ -16,8 +16,6 @@
 // built-in); the tests of this file hold the ctest lock of domain 231 with
 // tools_lauvsim_fault_test, which uses it as a domain without a daemon.
 #include <gtest/gtest.h>
-#include <stdio.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <map>
@@ -28,6 +26,7 @@
 #include "daemon_process.hpp"
 #include "lauv/fit/recorded_streams.hpp"
 #include "lauv/recording/mcap_reader.hpp"
+#include "run_command.hpp"
 #include "test_dir.hpp"
 
 namespace lauv::fit {
@@ -46,19 +45,6 @@ LaunchOptions lauvsim(const std::string& name, std::vector<std::string> args) {
   o.args = std::move(args);
   o.args.insert(o.args.begin(), "record");
   return o;
-}
-
-std::string run_to_text(const std::string& command, int& exit_code) {
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  if (p == nullptr)
-    return out;
-  char buf[65536];
-  for (std::size_t n = 0; (n = fread(buf, 1, sizeof buf, p)) > 0;)
-    out.append(buf, n);
-  const int status = pclose(p);
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
 }
 
 /// seq → sim_time_ns of one topic's samples.
@@ -154,20 +140,18 @@ TEST(LauvsimRecord, BesideLauvsimdItRecordsWhatTheDaemonsOwnRecordingHas) {
   // The clock too: fit-timing places the hand-over with it.
   EXPECT_GE(static_cast<double>(by_name.clocks.size()), 0.98 * reference.clocks.size());
 
-  int code = -1;
-  const std::string fit =
-      run_to_text("cd '" + dir.path().string() +
-                      "' && '" LAUVSIM_EXE "' fit-timing named.mcap --outdir fit --json",
-                  code);
-  ASSERT_EQ(code, 0) << fit;
-  const json j = json::parse(fit);
+  const test_support::CommandOutput timing =
+      test_support::run_command("cd '" + dir.path().string() +
+                                "' && '" LAUVSIM_EXE "' fit-timing named.mcap --outdir fit --json");
+  ASSERT_EQ(timing.exit_code, 0) << timing.out;
+  const json j = json::parse(timing.out);
   bool imu = false;
   for (const json& t : j["topics"])
     if (t["topic"] == "lauv_1/imu") {
       imu = true;
       EXPECT_EQ(t["period_ns"].get<std::int64_t>(), 20'000'000);
     }
-  EXPECT_TRUE(imu) << fit;
+  EXPECT_TRUE(imu) << timing.out;
 }
 
 TEST(LauvsimRecord, AFileThatCannotBeCreatedIsExit73BeforeDds) {
