@@ -34,7 +34,7 @@ std::int64_t DvlDriver::measure(const SensorContext& ctx, lauv_msg_Dvl& m) noexc
         ctx.environment->echo_range(ctx.state->position, ctx.state->attitude * beam_body_[i]);
     const double measured = beam_[i].apply(std::isfinite(r) ? r : 0.0, noise_);
     const double vertical = r * cos_beam_;
-    const bool ret = std::isfinite(r) && vertical >= profile_.min_altitude_m &&
+    const bool ret = std::isfinite(r) && r > 0.0 && vertical >= profile_.min_altitude_m &&
                      vertical <= profile_.max_altitude_m;
     m.beam_range[i] = ret ? measured : 0.0;
     returns += ret ? 1 : 0;

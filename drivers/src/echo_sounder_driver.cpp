@@ -16,26 +16,15 @@ EchoSounderDriver::EchoSounderDriver(const EchoSounderProfile& profile, const Se
   const model::Vector3& o = profile.orientation_deg;
   const model::Quaternion beam =
       model::quaternion_from_euler(o.x() * kDegree, o.y() * kDegree, o.z() * kDegree);
-  const double h = 0.5 * profile.beam_width_deg * kDegree;
-  const model::Vector3 in_beam[5] = {{1.0, 0.0, 0.0},
-                                     {std::cos(h), std::sin(h), 0.0},
-                                     {std::cos(h), -std::sin(h), 0.0},
-                                     {std::cos(h), 0.0, std::sin(h)},
-                                     {std::cos(h), 0.0, -std::sin(h)}};
-  for (std::size_t i = 0; i < rays_body_.size(); ++i)
-    rays_body_[i] = beam * in_beam[i];
+  axis_body_ = beam * model::Vector3::UnitX();
+  half_angle_ = 0.5 * profile.beam_width_deg * kDegree;
 }
 
 double EchoSounderDriver::beam_range(const model::Environment& environment,
                                      const model::Vector3& origin_ned,
                                      const model::Quaternion& q) const noexcept {
-  double nearest = profile_.max_range_m;
-  for (const model::Vector3& ray : rays_body_) {
-    const double r = environment.echo_range(origin_ned, q * ray);
-    if (r >= profile_.min_range_m && r < nearest)
-      nearest = r;
-  }
-  return nearest;
+  const double r = environment.echo_range_in_cone(origin_ned, q * axis_body_, half_angle_);
+  return r >= profile_.min_range_m && r < profile_.max_range_m ? r : profile_.max_range_m;
 }
 
 std::int64_t EchoSounderDriver::measure(const SensorContext& ctx,

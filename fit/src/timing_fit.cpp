@@ -45,6 +45,13 @@ TimingFit fit_timing(std::vector<TimedSample> samples, std::int64_t loop_period_
                                 " samples, at least 2 are needed for a rate");
   TimingFit f;
   f.received = samples.size();
+  // Stamps from an untrusted file: far enough from the int64 limits that
+  // their differences and the arithmetic below cannot overflow (±146 years).
+  for (const TimedSample& s : samples) {
+    if (s.stamp_ns > kMaxStampNs || s.stamp_ns < -kMaxStampNs ||
+        (s.hand_over_ns && (*s.hand_over_ns > kMaxStampNs || *s.hand_over_ns < -kMaxStampNs)))
+      throw std::invalid_argument("fit_timing: a stamp beyond ±2^62 ns");
+  }
 
   // Transport losses and duplicates from the writer's sequence numbers.
   std::vector<std::uint64_t> seqs;
@@ -90,7 +97,14 @@ TimingFit fit_timing(std::vector<TimedSample> samples, std::int64_t loop_period_
   if (f.phase_ns % loop_period_ns == 0)
     f.phase_ticks = f.phase_ns / loop_period_ns;
   f.expected = static_cast<std::uint64_t>((last - first + f.period_ns / 2) / f.period_ns + 1);
-  const double delivered = static_cast<double>(f.received - f.duplicates + f.transport_lost);
+  // A device sample is a stamp: the LBL's report has a message per
+  // transponder heard, all with the report's stamp.
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    f.stamps += i == 0 || samples[i].stamp_ns != samples[i - 1].stamp_ns ? 1 : 0;
+  const std::uint64_t messages = f.received - f.duplicates;
+  const double delivered = messages > f.stamps
+                               ? static_cast<double>(f.stamps)  // several messages per sample
+                               : static_cast<double>(messages + f.transport_lost);
   f.dropout = std::clamp(1.0 - delivered / static_cast<double>(f.expected), 0.0, 1.0);
 
   std::vector<std::int64_t> latencies;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace lauv::model {
 
@@ -59,6 +60,39 @@ double Environment::echo_range(const Vector3& o, const Vector3& d) const noexcep
     const double disc = b * b - q;
     if (b < 0.0 && disc >= 0.0)
       best = std::min(best, -b - std::sqrt(disc));
+  }
+  return best;
+}
+
+double Environment::echo_range_in_cone(const Vector3& o, const Vector3& axis,
+                                       double half_angle) const noexcept {
+  constexpr double kQuarterTurn = std::numbers::pi / 2.0;
+  // The ray of the cone nearest in angle to direction `u` (unit) is at
+  // max(0, angle(axis, u) − half_angle) from it.
+  auto nearest_angle = [&](const Vector3& u) {
+    return std::max(0.0, std::acos(std::clamp(axis.dot(u), -1.0, 1.0)) - half_angle);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  if (has_seabed()) {
+    const double f0 = altitude(o);
+    if (!(f0 > 0.0))
+      return 0.0;
+    // f = seabed depth − z has the gradient g = (s_n, s_e, −1): a ray at β
+    // from −g/|g| closes on the seabed at |g| cos β per metre.
+    const Vector3 g(params_.seabed_slope[0], params_.seabed_slope[1], -1.0);
+    const double beta = nearest_angle(-g / g.norm());
+    if (beta < kQuarterTurn)
+      best = f0 / (g.norm() * std::cos(beta));
+  }
+  for (const Obstacle& ob : params_.obstacles) {
+    const Vector3 oc = ob.center_ned - o;
+    const double d = oc.norm();
+    if (!(d > ob.radius))
+      return 0.0;
+    const double psi = nearest_angle(oc / d);
+    const double miss = d * std::sin(psi);  // how far that ray passes from the centre
+    if (psi < kQuarterTurn && miss <= ob.radius)
+      best = std::min(best, d * std::cos(psi) - std::sqrt(ob.radius * ob.radius - miss * miss));
   }
   return best;
 }

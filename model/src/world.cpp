@@ -55,6 +55,14 @@ void check_config(const WorldConfig& c) {
   if (std::isnan(c.environment.seabed_depth) || c.environment.seabed_depth <= 0.0) {
     throw std::invalid_argument("world: seabed depth must be positive (or infinite for none)");
   }
+  for (const double s : c.environment.seabed_slope) {
+    if (!std::isfinite(s))
+      throw std::invalid_argument("world: the seabed slope must be finite");
+  }
+  for (const Obstacle& o : c.environment.obstacles) {
+    if (!o.center_ned.allFinite() || !std::isfinite(o.radius) || o.radius <= 0.0)
+      throw std::invalid_argument("world: an obstacle needs a finite centre and a radius > 0");
+  }
 }
 
 }  // namespace

@@ -238,6 +238,13 @@ TEST_F(DeviceProfileTest, PhaseBeyondThePeriod) {
                  "[0, 20)");
 }
 
+// The modem reports when its listening window closes: a window longer than
+// the ping period (a sound speed in km/s by mistake) is refused.
+TEST_F(DeviceProfileTest, AListeningWindowLongerThanThePingPeriod) {
+  expect_refused("  sound_speed: 1500.0 ", "  sound_speed: 1.5 ", "lbl.max_range_m",
+                 "must be shorter than the ping period, 3 s", "  max_range_m: 1485.0");
+}
+
 TEST_F(DeviceProfileTest, DuplicateBeaconId) {
   expect_refused("    - id: 2\n", "    - id: 1 \n", "lbl.beacons[1].id", "given twice");
 }

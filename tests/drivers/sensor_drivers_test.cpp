@@ -365,6 +365,7 @@ TEST(LblDriver, PingsAllBeaconsAndReportsWhenTheWindowCloses) {
   const auto s = run(lbl, truth, 0, 1000);  // pings at 0, 2, 4, 6, 8 s
   ASSERT_EQ(s.size(), 10u);
   const std::int64_t window = std::llround((2.0 * 1000.0 / 1500.0 + 0.05) * 1e9);
+  EXPECT_EQ(std::llround(listening_window_s(lbl_profile()) * 1e9), window);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const lauv_msg_LblRange& m = s[i].as<lauv_msg_LblRange>();
     const bool first = i % 2 == 0;  // in the order of the beacon list
@@ -410,6 +411,7 @@ TEST(LblDriver, LostRepliesMakeNoMessage) {
 TEST(LblDriver, OutliersAreLongerByUpToTheirMaximum) {
   LblProfile p = lbl_profile();
   p.timing.rate_hz = 1.0;
+  p.max_range_m = 600.0;  // a 0.85 s window: within the 1 s period
   p.outlier_probability = 0.3;
   p.outlier_max_m = 40.0;
   LblDriver lbl(p, setup<devices::Lbl>());
@@ -595,7 +597,8 @@ TEST(EchoSounderDriver, RangeToASlopingSeabedAlongTheBeam) {
 }
 
 // The beam's orientation (DUNE's "Sonar orientation"): pitch −90° looks down.
-// Its cone's edge sees what the axis misses: an obstacle 3° off the axis.
+// Its cone sees what the axis misses: a small obstacle 3° off the axis of a
+// 10° beam, at any bearing around it; 7° off it is outside the cone.
 TEST(EchoSounderDriver, OrientationAndBeamWidth) {
   EchoSounderProfile p = echo_profile();
   p.orientation_deg = {0.0, -90.0, 0.0};
@@ -609,12 +612,22 @@ TEST(EchoSounderDriver, OrientationAndBeamWidth) {
   EchoSounderDriver cone(wide, setup<devices::EchoSounder>());
   Truth ahead(100.0);
   model::EnvironmentParams e = ahead.environment.params();
-  // A 0.3 m sphere 20 m ahead and 20 tan 5° = 1.75 m to starboard.
-  e.obstacles = {{{20.0 * std::cos(5 * kDeg), 20.0 * std::sin(5 * kDeg), 5.0}, 0.3}};
-  ahead.environment = model::Environment(e, 0);
   ahead.state.position = {0.0, 0.0, 5.0};
-  EXPECT_NEAR(one(cone, ahead).as<lauv_msg_EchoSounder>().range, 19.7, 1e-3);
-  EXPECT_EQ(one(down, ahead, 20).as<lauv_msg_EchoSounder>().range, 30.0);  // 95 m below: none
+  std::int64_t tick = 0;
+  for (double bearing : {0.0, 35.0, 90.0, 160.0, 250.0}) {
+    // A 0.3 m sphere 20 m away, 3° off the axis, towards `bearing` about it.
+    const double off = 3 * kDeg, b = bearing * kDeg;
+    const model::Vector3 dir(std::cos(off), std::sin(off) * std::cos(b),
+                             std::sin(off) * std::sin(b));
+    e.obstacles = {{model::Vector3(0.0, 0.0, 5.0) + 20.0 * dir, 0.3}};
+    ahead.environment = model::Environment(e, 0);
+    EXPECT_NEAR(one(cone, ahead, tick).as<lauv_msg_EchoSounder>().range, 19.7, 1e-9) << bearing;
+    tick += 20;
+  }
+  e.obstacles = {{{20.0 * std::cos(7 * kDeg), 20.0 * std::sin(7 * kDeg), 5.0}, 0.3}};
+  ahead.environment = model::Environment(e, 0);
+  EXPECT_EQ(one(cone, ahead, tick).as<lauv_msg_EchoSounder>().range, 30.0);  // outside the cone
+  EXPECT_EQ(one(down, ahead, 20).as<lauv_msg_EchoSounder>().range, 30.0);    // 95 m below: none
 }
 
 TEST(EchoSounderDriver, NothingAtTheSurfaceAndTooNearIsNoEcho) {

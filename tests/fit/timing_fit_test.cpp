@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -89,6 +90,37 @@ TEST(TimingFit, StampsOfRealDriversGiveTheMedianInWholeTicks) {
   EXPECT_EQ(f.period_ns, 2 * kTick);
   EXPECT_NE(timing_yaml(f, 0, "x", false).find("phase_ticks: 0  # wall-clock"), std::string::npos);
   EXPECT_THROW(fit_timing({s[0]}, kTick), std::invalid_argument);
+}
+
+// The LBL's report: a message per transponder heard, all with the report's
+// stamp. Ten pings of two beacons, one reply lost and one whole ping lost:
+// the dropout counts reports (1 of 11), not messages.
+TEST(TimingFit, ReportsOfSeveralMessagesCountAsOneSample) {
+  std::vector<TimedSample> s;
+  std::uint64_t seq = 0;
+  for (int ping = 0; ping < 11; ++ping) {
+    if (ping == 6)
+      continue;  // nothing heard
+    const std::int64_t report = 3'000'000'000LL * ping + 2'050'000'000LL;
+    for (int beacon = 0; beacon < (ping == 3 ? 1 : 2); ++beacon)
+      s.push_back({report, ++seq, report + 25'000'000});
+  }
+  const TimingFit f = fit_timing(s, kTick);
+  EXPECT_EQ(f.period_ns, 3'000'000'000LL);
+  EXPECT_EQ(f.stamps, 10u);
+  EXPECT_EQ(f.expected, 11u);
+  EXPECT_NEAR(f.dropout, 1.0 / 11.0, 1e-12);
+  EXPECT_EQ(f.latency.min_ns, 25'000'000);
+}
+
+TEST(TimingFit, StampsThatCannotBeFittedAreRefusedNotOverflowed) {
+  const std::int64_t huge = std::numeric_limits<std::int64_t>::max() - 5;
+  EXPECT_THROW(fit_timing({{0, 1, std::nullopt}, {huge, 2, std::nullopt}}, kTick),
+               std::invalid_argument);
+  EXPECT_THROW(fit_timing({{0, 1, huge}, {10'000'000, 2, std::nullopt}}, kTick),
+               std::invalid_argument);
+  EXPECT_THROW(fit_timing({{7, 1, std::nullopt}, {7, 2, std::nullopt}}, kTick),
+               std::invalid_argument);  // one stamp: no rate
 }
 
 RecordedClock clock_at(std::int64_t tick, std::int64_t wall, RecordedRunMode mode) {

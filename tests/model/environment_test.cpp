@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace lauv::model {
 namespace {
@@ -96,6 +97,30 @@ TEST(Environment, EchoRangeAheadUpASlope) {
   const Environment e(p, 0);
   EXPECT_NEAR(e.echo_range(Vector3(0, 0, 10), Vector3::UnitX()), 200.0, 1e-9);
   EXPECT_EQ(e.echo_range(Vector3(0, 0, 10), -Vector3::UnitX()), kInf);  // downhill
+}
+
+// A cone's nearest echo: over a flat seabed 20 m below, a 10° cone pitched
+// 45° down reaches it first along its steepest ray, 50° down: 20 / sin 50°.
+// With no width it is the ray's range.
+TEST(Environment, EchoRangeInAConeIsItsNearestRay) {
+  EnvironmentParams p;
+  p.seabed_depth = 30.0;
+  p.obstacles = {{Vector3(40, 3, 10), 0.5}};
+  const Environment e(p, 0);
+  const Vector3 o(0, 0, 10);
+  const double a = 45 * std::numbers::pi / 180, h = 5 * std::numbers::pi / 180;
+  const Vector3 axis(std::cos(a), 0, std::sin(a));
+  EXPECT_NEAR(e.echo_range_in_cone(o, axis, h), 20.0 / std::sin(a + h), 1e-9);
+  EXPECT_NEAR(e.echo_range_in_cone(o, axis, 0.0), e.echo_range(o, axis), 1e-9);
+  // Level, ahead: the sphere 4.3° off the axis is inside a 10° cone, not a 6° one.
+  const double off = std::atan2(3.0, 40.0), d = std::hypot(40.0, 3.0);
+  EXPECT_NEAR(e.echo_range_in_cone(o, Vector3::UnitX(), h), d - 0.5, 1e-9);
+  const double narrow = e.echo_range_in_cone(o, Vector3::UnitX(), 3 * std::numbers::pi / 180);
+  const double miss = d * std::sin(off - 3 * std::numbers::pi / 180);
+  EXPECT_GT(miss, 0.5);  // its nearest ray passes 0.68 m from the centre: a miss
+  // and what it meets is the seabed, along its lowest ray, 87° from the vertical
+  EXPECT_NEAR(narrow, 20.0 / std::cos(87 * std::numbers::pi / 180), 1e-6);
+  EXPECT_EQ(e.echo_range_in_cone(Vector3(40, 3, 10.2), Vector3::UnitX(), h), 0.0);  // inside
 }
 
 TEST(Environment, EchoRangeToTheNearestObstacle) {

@@ -139,7 +139,12 @@ void run_fit_timing(const FitTimingArgs& args) {
         ++f.unresolved;
       samples.push_back(s);
     }
-    f.fit = fit::fit_timing(std::move(samples), loop_ns);
+    try {
+      f.fit = fit::fit_timing(std::move(samples), loop_ns);
+    } catch (const std::invalid_argument& e) {  // too few, one stamp, absurd stamps
+      skipped.emplace_back(t.topic, e.what());
+      continue;
+    }
     vehicles.insert(role.vehicle);
     fitted.push_back(std::move(f));
   }
@@ -260,6 +265,10 @@ void run_fit_timing(const FitTimingArgs& args) {
     if (!f.role.device)
       std::cout << "  (not a device of the device file)";
     std::cout << "\n";
+    if (t.stamps < t.received - t.duplicates)
+      std::cout << "#   " << t.stamps << " samples of several messages each (one stamp: a report, "
+                << "as the LBL's): the dropout counts samples; an LBL's stamp is the ping plus "
+                << "its listening window, so its phase includes the window\n";
     if (f.after_last_clock + f.unresolved + t.latency.negative > 0)
       std::cout << "#   " << f.after_last_clock << " written after the last clock sample, "
                 << f.unresolved << " in an interval without its clock sample, "

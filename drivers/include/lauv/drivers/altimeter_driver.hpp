@@ -3,8 +3,9 @@
 // echo_sounder_driver.hpp), at the CB, its beam along body +z. It sees the
 // seabed when the range along the beam to the first echo (altitude / (cos φ
 // cos θ) over a flat seabed) is within [min_range_m, max_range_m], so a steep
-// pitch loses the bottom, as on a vehicle; it then reports the vertical
-// altitude above the seabed with noise, otherwise valid = false and 0.
+// pitch loses the bottom, as on a vehicle; it then reports the height of the
+// echo below it (beam range × cos φ cos θ: the vertical altitude over a flat
+// seabed) with noise, otherwise valid = false and 0.
 #pragma once
 
 #include "lauv/drivers/noise_model.hpp"

@@ -3,9 +3,8 @@
 // axes) and its beam points along the beam frame's x, the body's x turned by
 // `orientation_deg` (roll, pitch, yaw, ZYX as DUNE's "Sonar orientation":
 // 0, 0, 0 looks ahead, pitch −90 looks down). The beam is a cone of
-// `beam_width_deg`: it ranges along its axis and four rays on the cone's
-// edge, and the nearest echo (seabed or obstacle, model::Environment::
-// echo_range) is the reading.
+// `beam_width_deg`, and the nearest echo of any ray in it (seabed or
+// obstacle, exactly: model::Environment::echo_range_in_cone) is the reading.
 //
 // As the device and its driver do: an echo nearer than min_range_m or none
 // within the range setting max_range_m reads max_range_m, valid (the 852
@@ -61,7 +60,7 @@ class EchoSounderDriver final : public SensorOf<lauv_msg_EchoSounder> {
   EchoSounderDriver(const EchoSounderProfile& profile, const SensorSetup& setup);
 
   /// The range the beam reads from `origin_ned` with the body attitude `q`:
-  /// the nearest echo of its five rays, or max_range_m (no noise).
+  /// the nearest echo in its cone, or max_range_m (no noise).
   double beam_range(const model::Environment& environment, const model::Vector3& origin_ned,
                     const model::Quaternion& q) const noexcept;
 
@@ -69,7 +68,8 @@ class EchoSounderDriver final : public SensorOf<lauv_msg_EchoSounder> {
   std::int64_t measure(const SensorContext& ctx, lauv_msg_EchoSounder& m) noexcept override;
 
   EchoSounderProfile profile_;
-  std::array<model::Vector3, 5> rays_body_;  // unit directions: the axis, then the cone's edge
+  model::Vector3 axis_body_;  // unit
+  double half_angle_;         // rad
   NoiseChannel range_;
 };
 

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lauv/drivers/noise_model.hpp"
@@ -51,6 +52,11 @@ void serialize(A& a, LblBeacon& b) {
           {.unit = "m", .required = true, .doc = "from the vehicle's NED origin"});
 }
 
+/// When the modem reports: 2 max_range / c + turnaround after the ping, s.
+double listening_window_s(const LblProfile& p) noexcept;
+/// "" if the listening window closes before the next ping, else why.
+std::string listening_window_problem(const LblProfile& p);
+
 /// "" if every beacon id is given once, else which one is not.
 std::string duplicate_beacon_problem(const std::vector<LblBeacon>& beacons, std::size_t i);
 
@@ -72,6 +78,7 @@ void serialize(A& a, LblProfile& p) {
           {.unit = "m", .doc = "no reply with the vehicle shallower (transducer in the air)"});
   a.field("max_range_m", p.max_range_m,
           {.unit = "m", .range = above(0), .doc = "no reply from farther"});
+  a.rule("max_range_m", [&](const auto&) { return listening_window_problem(p); });
   a.field("reply_loss", p.reply_loss,
           {.range = model::kProbability, .doc = "probability that a reply is lost"});
   a.field("outlier_probability", p.outlier_probability,
@@ -93,6 +100,7 @@ class LblDriver final : public SensorOf<lauv_msg_LblRange> {
 
   LblProfile profile_;
   std::vector<NoiseChannel> range_;  // one per beacon (its own turn-on bias)
+  std::int64_t window_ns_;           // listening_window_s, ns
 };
 
 }  // namespace lauv::drivers

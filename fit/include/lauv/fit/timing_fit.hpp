@@ -41,6 +41,7 @@ struct LatencySummary {
 
 struct TimingFit {
   std::uint64_t received = 0;
+  std::uint64_t stamps = 0;  // distinct stamps: device samples (LBL: a report of several messages)
   std::int64_t period_ns = 0;
   bool period_estimated = false;            // not exactly periodic stamps: median, rounded to ticks
   double period_share = 0.0;                // share of the differences equal to period_ns
@@ -53,8 +54,13 @@ struct TimingFit {
   LatencySummary latency;
 };
 
+/// Stamps (and hand-overs) beyond ±this are refused: their arithmetic
+/// could overflow.
+inline constexpr std::int64_t kMaxStampNs = std::int64_t{1} << 62;
+
 /// Fits `samples` (any order). Throws std::invalid_argument with fewer than
-/// two samples or a loop period ≤ 0.
+/// two samples, samples that all have one stamp, a stamp beyond
+/// ±kMaxStampNs or a loop period ≤ 0.
 TimingFit fit_timing(std::vector<TimedSample> samples, std::int64_t loop_period_ns);
 
 /// The latency histogram file: '#' comment lines, then `latency_us count`

@@ -168,6 +168,12 @@ class Environment {
   /// if the ray meets neither, 0 if the origin is inside one. The surface is
   /// not a reflector here (its echo is clutter a sounder's filter rejects).
   double echo_range(const Vector3& origin_ned, const Vector3& direction_ned) const noexcept;
+  /// The same for a cone of rays about the unit `axis_ned`, `half_angle`
+  /// (rad, < π/2) wide: the nearest echo of any ray in it, exactly (the
+  /// cone's ray nearest in angle to the seabed's steepest way down, or to an
+  /// obstacle's centre, meets it first).
+  double echo_range_in_cone(const Vector3& origin_ned, const Vector3& axis_ned,
+                            double half_angle) const noexcept;
   /// The water column at `depth` (m): temperature (°C) and salinity. No allocation.
   WaterPoint water_at(double depth) const noexcept;
 
