@@ -47,11 +47,11 @@ imu:                          # MicroStrain 3DM-GX3-25 AHRS (DUNE's LAUV hardwar
       request_bytes: 1        # the data request (src/Sensors/Microstrain3DMGX3)
       reply_bytes: 79         # its reply, CMD_DATA_SIZE
   gyro:                       # per axis, rad/s
-    white_sigma: 0.00044      # 0.005 deg/s/sqrt(Hz) noise density over a 25 Hz bandwidth
+    white_sigma: 0.00044      # per sample: noise density N = 6.2e-5 rad/s/sqrt(Hz) (0.0036 deg/s/sqrt(Hz)) x sqrt(50 Hz)
     bias_sigma: 0.00017       # turn-on bias, 0.01 deg/s
     bias_walk_sigma: 0.0000039  # wanders by the 8 deg/h bias instability in about 100 s
   accelerometer:              # per axis, m/s^2
-    white_sigma: 0.0049       # 100 ug/sqrt(Hz) over 25 Hz
+    white_sigma: 0.0049       # per sample: N = 6.9e-4 m/s^2/sqrt(Hz) (71 ug/sqrt(Hz)) x sqrt(50 Hz)
     bias_sigma: 0.0196        # turn-on bias, 2 mg
     bias_walk_sigma: 0.00004  # wanders by the 0.04 mg bias instability in about 100 s
     scale_factor: 0.0         # calibrated
