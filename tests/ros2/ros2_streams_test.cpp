@@ -175,7 +175,9 @@ TEST(Ros2Streams, InLockstepTheClockAndTheStampsAgreeTickForTick) {
   ASSERT_TRUE(r.contains("clock")) << r.dump(1);
   const json& clock = r["clock"];
   EXPECT_EQ(clock["steps_ns"], json::array({"10000000"})) << clock.dump();
-  EXPECT_GE(clock["messages"].get<int>(), 2500) << clock.dump();
+  // The capture stops when the native clock reaches 25 s: the ROS 2 clocks
+  // of the last few ticks may still be on their way (2498 under ASan).
+  EXPECT_GE(clock["messages"].get<int>(), 2400) << clock.dump();
   EXPECT_EQ(clock["native_clocks"], clock["messages_to_common_end"]) << clock.dump();
   EXPECT_EQ(clock["native_clocks_in_ros_clock"], clock["native_clocks"]) << clock.dump();
   for (const auto& [topic, t] : r["streams"].items()) {
