@@ -164,7 +164,7 @@ std::unique_ptr<recording::DdsRecorder> start_recording(const DaemonConfig& c,
   const std::vector<recording::RecordedTopic> topics =
       recording::catalogue_topics(drivers::topic_catalogue(), names);
   recording::DdsRecorderOptions o;
-  o.profile = "lauvsim";
+  o.profile = recording::kLauvsimProfile;
   return std::make_unique<recording::DdsRecorder>(p, topics, path, o);
 }
 

@@ -174,7 +174,7 @@ void run_record(const RecordArgs& a) {
   const std::vector<recording::RecordedTopic> topics =
       recording::catalogue_topics(drivers::topic_catalogue(), vehicles);
   recording::DdsRecorderOptions options;
-  options.profile = "lauvsim";
+  options.profile = recording::kLauvsimProfile;
   std::unique_ptr<recording::DdsRecorder> recorder;
   try {
     recorder = std::make_unique<recording::DdsRecorder>(*participant, topics, a.file, options);

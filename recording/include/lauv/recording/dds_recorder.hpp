@@ -50,6 +50,10 @@ struct RecordedTopic {
 std::vector<RecordedTopic> catalogue_topics(std::span<const dds::TopicSpec> catalogue,
                                             std::span<const std::string> vehicles);
 
+/// The MCAP profile of the project's recordings (lauvsimd --record and
+/// lauvsim record): what record-info and the fit commands expect.
+inline constexpr const char* kLauvsimProfile = "lauvsim";
+
 struct DdsRecorderOptions {
   /// The open chunk is written and fflush()ed at least this often.
   std::chrono::nanoseconds flush_period = std::chrono::seconds(1);
